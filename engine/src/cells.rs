@@ -1,0 +1,182 @@
+//! Algorithm cells (notes §1.3, "Cells and a new type of event").
+//!
+//! The box is cut into M_X × M_Y cells of side D ≥ the largest interaction range, so a disk can only
+//! meet disks in its own cell and the eight around it. Membership is logical: a disk changes cell only
+//! at its cell-crossing event, so round-off in a position can never put it in two cells or none.
+//! Each cell holds an intrusive doubly linked list of its disks (O(1) insertion and removal, no
+//! allocation).
+
+use crate::error::InputError;
+use crate::vec2::Vec2;
+
+const NONE: u32 = u32::MAX;
+
+/// The grid of cells and the lists of disks in each.
+#[derive(Clone, Debug)]
+pub struct Cells {
+    /// Number of cells along x and y.
+    pub m: [usize; 2],
+    /// Cell side along x and y.
+    pub d: [f64; 2],
+    /// Box lengths.
+    pub l: [f64; 2],
+    periodic: [bool; 2],
+    head: Vec<u32>,
+    next: Vec<u32>,
+    prev: Vec<u32>,
+}
+
+/// A cell next to a given one, with the shift to add to positions of its disks so that they are seen
+/// from the given cell across a periodic boundary.
+#[derive(Clone, Copy, Debug)]
+pub struct Neighbour {
+    /// Cell index.
+    pub cell: usize,
+    /// Periodic image shift.
+    pub shift: Vec2,
+}
+
+impl Cells {
+    /// A grid over an `l[0] × l[1]` box with cells no smaller than `range`, for `n` disks.
+    ///
+    /// Along a periodic axis at least three cells are needed (so that the neighbourhood of a cell holds
+    /// each other cell at most once); that requires L ≥ 3 × range.
+    pub fn new(l: [f64; 2], periodic: [bool; 2], range: f64, n: usize) -> Result<Self, InputError> {
+        let mut m = [1usize; 2];
+        for a in 0..2 {
+            // Cells at least `range` wide; the tiny margin keeps D ≥ range after rounding.
+            m[a] = ((l[a] / (range * (1.0 + 1e-12))).floor() as usize).max(1);
+            if periodic[a] && m[a] < 3 {
+                let name = if a == 0 { "box width" } else { "box height" };
+                return Err(InputError::range(
+                    name,
+                    l[a],
+                    format!("≥ 3 × interaction range = {} along a periodic axis", 3.0 * range),
+                ));
+            }
+        }
+        // Very large dilute boxes: cap the cell count near one cell per disk (memory stays O(N)).
+        let cap = (4 * n.max(1)) as f64;
+        while (m[0] * m[1]) as f64 > cap && m[0].max(m[1]) > 3 {
+            let a = if m[0] >= m[1] { 0 } else { 1 };
+            m[a] = (m[a] / 2).max(3);
+        }
+        let d = [l[0] / m[0] as f64, l[1] / m[1] as f64];
+        Ok(Cells {
+            m,
+            d,
+            l,
+            periodic,
+            head: vec![NONE; m[0] * m[1]],
+            next: vec![NONE; n],
+            prev: vec![NONE; n],
+        })
+    }
+
+    /// Number of cells.
+    pub fn len(&self) -> usize {
+        self.head.len()
+    }
+
+    /// Whether the grid is empty (never, for a built grid).
+    pub fn is_empty(&self) -> bool {
+        self.head.is_empty()
+    }
+
+    /// Column and row of a cell.
+    #[inline]
+    pub fn coords(&self, cell: usize) -> [usize; 2] {
+        [cell % self.m[0], cell / self.m[0]]
+    }
+
+    /// Cell index from column and row.
+    #[inline]
+    pub fn index(&self, c: [usize; 2]) -> usize {
+        c[0] + self.m[0] * c[1]
+    }
+
+    /// The cell containing position `r` (clamped into the grid).
+    pub fn locate(&self, r: Vec2) -> usize {
+        let c = |a: usize, x: f64| ((x / self.d[a]).floor().max(0.0) as usize).min(self.m[a] - 1);
+        self.index([c(0, r.x), c(1, r.y)])
+    }
+
+    /// Lower and upper bound of cell coordinate `c` along `axis`.
+    #[inline]
+    pub fn bounds(&self, axis: usize, c: usize) -> (f64, f64) {
+        let lo = c as f64 * self.d[axis];
+        let hi = if c + 1 == self.m[axis] { self.l[axis] } else { lo + self.d[axis] };
+        (lo, hi)
+    }
+
+    /// Puts disk `i` at the head of the list of `cell`.
+    #[inline]
+    pub fn insert(&mut self, i: usize, cell: usize) {
+        let h = self.head[cell];
+        self.next[i] = h;
+        self.prev[i] = NONE;
+        if h != NONE {
+            self.prev[h as usize] = i as u32;
+        }
+        self.head[cell] = i as u32;
+    }
+
+    /// Takes disk `i` out of the list of `cell`.
+    #[inline]
+    pub fn remove(&mut self, i: usize, cell: usize) {
+        let (p, n) = (self.prev[i], self.next[i]);
+        if p == NONE {
+            self.head[cell] = n;
+        } else {
+            self.next[p as usize] = n;
+        }
+        if n != NONE {
+            self.prev[n as usize] = p;
+        }
+    }
+
+    /// Calls `f` for every disk in `cell`.
+    #[inline]
+    pub fn for_each_in(&self, cell: usize, mut f: impl FnMut(usize)) {
+        let mut k = self.head[cell];
+        while k != NONE {
+            f(k as usize);
+            k = self.next[k as usize];
+        }
+    }
+
+    /// The cell at offset (`dx`, `dy`) ∈ {−1, 0, 1}² from `c`, with its periodic shift; `None` past a wall.
+    #[inline]
+    pub fn offset(&self, c: [usize; 2], dx: isize, dy: isize) -> Option<Neighbour> {
+        let mut shift = Vec2::ZERO;
+        let mut out = [0usize; 2];
+        for (a, o) in [(0, dx), (1, dy)] {
+            let m = self.m[a] as isize;
+            let mut k = c[a] as isize + o;
+            if k < 0 || k >= m {
+                if !self.periodic[a] {
+                    return None;
+                }
+                let s = if k < 0 { -self.l[a] } else { self.l[a] };
+                *shift.get_mut(a) = s;
+                k = k.rem_euclid(m);
+            }
+            out[a] = k as usize;
+        }
+        Some(Neighbour { cell: self.index(out), shift })
+    }
+
+    /// Cell reached by leaving `cell` through its side on `axis` (`upper` or lower), and whether that
+    /// wraps around a periodic boundary. `None` at a wall.
+    #[inline]
+    pub fn across(&self, cell: usize, axis: usize, upper: bool) -> Option<(usize, bool)> {
+        let mut c = self.coords(cell);
+        let m = self.m[axis];
+        let wraps = if upper { c[axis] + 1 == m } else { c[axis] == 0 };
+        if wraps && !self.periodic[axis] {
+            return None;
+        }
+        c[axis] = if upper { (c[axis] + 1) % m } else { (c[axis] + m - 1) % m };
+        Some((self.index(c), wraps))
+    }
+}

@@ -1,0 +1,322 @@
+//! The future event list of Marín, Risso & Cordero (1993) (notes §1.3, "The future event list", Fig. 3).
+//!
+//! Two levels:
+//! 1. every disk i owns a short unsorted list L_i of the events predicted *for it*; an event of i with
+//!    disk k lives in L_i only, stamped with k's collision counter so that it can be recognised as stale
+//!    once k's velocity changed (nothing is ever searched for and deleted);
+//! 2. a queue over the local minima of the lists, with one fixed leaf per disk plus leaves for timers.
+//!    The default queue is the complete binary tree (CBT) of the notes: a tournament in which every
+//!    internal node holds the earlier of its two children, so the root is the next event and changing a
+//!    leaf replays the O(log N) matches on the path to the root.
+//!
+//! The queue sits behind [`EventQueue`] so that other strategies can be measured on the same scene;
+//! [`LinearScan`] is the slow, obviously right reference every queue is tested against.
+
+use crate::walls::Side;
+
+/// What a predicted event is with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Target {
+    /// Another disk, and its collision counter when the event was predicted.
+    Disk {
+        /// Partner index.
+        partner: u32,
+        /// Partner's counter at prediction time.
+        counter: u32,
+    },
+    /// A side of the box that is a wall (not periodic).
+    Wall(Side),
+    /// Leaving the current algorithm cell through one of its sides.
+    Cross(Side),
+    /// The disk's list overflowed and events from this time on were dropped: rebuild its list here.
+    Repredict,
+}
+
+/// Partner codes at the top of the u32 range stand for the targets that are not disks.
+const CODE_BASE: u32 = u32::MAX - 16;
+
+/// A predicted event of one disk, packed in 16 bytes (time, partner code, partner counter).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Event {
+    /// When, on the simulation's clock.
+    pub time: f64,
+    code: u32,
+    counter: u32,
+}
+
+impl Event {
+    /// An event at `time` with `target`.
+    #[inline]
+    pub fn new(time: f64, target: Target) -> Self {
+        let (code, counter) = match target {
+            Target::Disk { partner, counter } => (partner, counter),
+            Target::Wall(side) => (CODE_BASE + side as u32, 0),
+            Target::Cross(side) => (CODE_BASE + 4 + side as u32, 0),
+            Target::Repredict => (CODE_BASE + 8, 0),
+        };
+        Event { time, code, counter }
+    }
+
+    /// What the event is with.
+    #[inline]
+    pub fn target(&self) -> Target {
+        if self.code < CODE_BASE {
+            return Target::Disk { partner: self.code, counter: self.counter };
+        }
+        match self.code - CODE_BASE {
+            k @ 0..4 => Target::Wall(Side::ALL[k as usize]),
+            k @ 4..8 => Target::Cross(Side::ALL[k as usize - 4]),
+            _ => Target::Repredict,
+        }
+    }
+}
+
+/// Largest disk index the packed events can name.
+pub const MAX_DISKS: usize = CODE_BASE as usize;
+
+/// The lists L_i of all disks in one flat array, `capacity` slots per disk, each list unsorted with
+/// its earliest entry tracked.
+///
+/// A list that is full drops its latest event (the new one or a stored one) and remembers the time of
+/// the earliest event dropped so far, its *horizon*. When the horizon becomes the disk's next event,
+/// a [`Target::Repredict`] event clears the list and predicts everything again from the present state.
+/// Nothing is lost: every dropped event lies at or after the horizon, and the fresh prediction at the
+/// horizon finds whichever of them are still valid. With the default capacity overflow is rare
+/// (counted in the simulation's counters).
+#[derive(Clone, Debug)]
+pub struct EventLists {
+    capacity: usize,
+    slots: Vec<Event>,
+    len: Vec<u8>,
+    best: Vec<u8>,
+    horizon: Vec<f64>,
+}
+
+impl EventLists {
+    /// Default number of slots per disk.
+    pub const DEFAULT_CAPACITY: usize = 12;
+
+    /// Empty lists for `n` disks with `capacity` (1 … 255) slots each.
+    pub fn new(n: usize, capacity: usize) -> Self {
+        assert!((1..=255).contains(&capacity), "list capacity must be 1 … 255");
+        let placeholder = Event::new(f64::INFINITY, Target::Repredict);
+        EventLists {
+            capacity,
+            slots: vec![placeholder; n * capacity],
+            len: vec![0; n],
+            best: vec![0; n],
+            horizon: vec![f64::INFINITY; n],
+        }
+    }
+
+    /// Slots per disk.
+    pub fn capacity(&self) -> usize {
+        self.capacity
+    }
+
+    #[inline]
+    fn list(&self, i: usize) -> &[Event] {
+        let start = i * self.capacity;
+        &self.slots[start..start + self.len[i] as usize]
+    }
+
+    /// Time of the earliest event of disk `i` (its horizon included), +∞ if none.
+    #[inline]
+    pub fn min_time(&self, i: usize) -> f64 {
+        let listed = if self.len[i] == 0 {
+            f64::INFINITY
+        } else {
+            self.slots[i * self.capacity + self.best[i] as usize].time
+        };
+        listed.min(self.horizon[i])
+    }
+
+    /// Adds an event for disk `i`; returns `false` if the list was full and an event was dropped.
+    #[inline]
+    pub fn push(&mut self, i: usize, e: Event) -> bool {
+        let start = i * self.capacity;
+        let len = self.len[i] as usize;
+        if len < self.capacity {
+            if len == 0 || e.time < self.slots[start + self.best[i] as usize].time {
+                self.best[i] = len as u8;
+            }
+            self.slots[start + len] = e;
+            self.len[i] += 1;
+            return true;
+        }
+        let list = &mut self.slots[start..start + len];
+        let latest = (0..len).max_by(|&a, &b| list[a].time.total_cmp(&list[b].time)).unwrap_or(0);
+        if e.time >= list[latest].time {
+            self.horizon[i] = self.horizon[i].min(e.time);
+        } else {
+            self.horizon[i] = self.horizon[i].min(list[latest].time);
+            list[latest] = e;
+            self.rescan(i);
+        }
+        false
+    }
+
+    fn rescan(&mut self, i: usize) {
+        let list = self.list(i);
+        let mut best = 0;
+        for (k, x) in list.iter().enumerate().skip(1) {
+            if x.time < list[best].time {
+                best = k;
+            }
+        }
+        self.best[i] = best as u8;
+    }
+
+    /// Removes and returns the earliest event of disk `i` (a [`Target::Repredict`] at the horizon if
+    /// that comes first).
+    #[inline]
+    pub fn pop_min(&mut self, i: usize) -> Option<Event> {
+        let len = self.len[i] as usize;
+        if self.horizon[i] < f64::INFINITY && (len == 0 || self.horizon[i] <= self.min_time_listed(i)) {
+            let t = std::mem::replace(&mut self.horizon[i], f64::INFINITY);
+            return Some(Event::new(t, Target::Repredict));
+        }
+        if len == 0 {
+            return None;
+        }
+        let start = i * self.capacity;
+        let b = start + self.best[i] as usize;
+        let e = self.slots[b];
+        self.slots[b] = self.slots[start + len - 1];
+        self.len[i] -= 1;
+        self.rescan(i);
+        Some(e)
+    }
+
+    #[inline]
+    fn min_time_listed(&self, i: usize) -> f64 {
+        self.slots[i * self.capacity + self.best[i] as usize].time
+    }
+
+    /// Empties the list of disk `i` (and forgets its horizon).
+    #[inline]
+    pub fn clear(&mut self, i: usize) {
+        self.len[i] = 0;
+        self.best[i] = 0;
+        self.horizon[i] = f64::INFINITY;
+    }
+
+    /// Number of events listed for disk `i`.
+    pub fn len(&self, i: usize) -> usize {
+        self.len[i] as usize
+    }
+
+    /// The events of disk `i`, in no order (the horizon is not among them).
+    pub fn events(&self, i: usize) -> &[Event] {
+        self.list(i)
+    }
+
+    /// Shifts every time by −`dt` (clock rebasing).
+    pub fn shift(&mut self, dt: f64) {
+        for i in 0..self.len.len() {
+            let start = i * self.capacity;
+            for e in &mut self.slots[start..start + self.len[i] as usize] {
+                e.time -= dt;
+            }
+            self.horizon[i] -= dt;
+        }
+    }
+
+    /// Bytes of heap memory held.
+    pub fn heap_bytes(&self) -> usize {
+        self.slots.capacity() * std::mem::size_of::<Event>() + self.len.capacity() * 10
+    }
+}
+
+/// A priority queue over a fixed set of leaves, each holding one time.
+pub trait EventQueue {
+    /// A queue of `leaves` leaves, all at +∞.
+    fn with_leaves(leaves: usize) -> Self;
+    /// Sets the time of `leaf`.
+    fn set(&mut self, leaf: usize, time: f64);
+    /// The leaf with the earliest time, and that time (ties go to the lower leaf).
+    fn peek(&mut self) -> (usize, f64);
+    /// Bytes of heap memory held.
+    fn heap_bytes(&self) -> usize;
+}
+
+/// The complete binary tree of the notes (Fig. 3): n leaves at array positions n … 2n − 1, internal
+/// node k holding the winner of its children 2k and 2k + 1, the root at position 1.
+#[derive(Clone, Debug)]
+pub struct Cbt {
+    n: usize,
+    nodes: Vec<(f64, u32)>,
+}
+
+impl EventQueue for Cbt {
+    fn with_leaves(n: usize) -> Self {
+        assert!(n >= 1 && n < u32::MAX as usize, "a CBT needs between 1 and 2³² − 1 leaves");
+        let mut nodes = vec![(f64::INFINITY, 0u32); 2 * n];
+        for leaf in 0..n {
+            nodes[n + leaf].1 = leaf as u32;
+        }
+        for k in (1..n).rev() {
+            nodes[k] = winner(nodes[2 * k], nodes[2 * k + 1]);
+        }
+        Cbt { n, nodes }
+    }
+
+    #[inline]
+    fn set(&mut self, leaf: usize, time: f64) {
+        let mut k = self.n + leaf;
+        self.nodes[k].0 = time;
+        while k > 1 {
+            k /= 2;
+            let w = winner(self.nodes[2 * k], self.nodes[2 * k + 1]);
+            // Nothing above a node whose winner is unchanged can change.
+            if w == self.nodes[k] {
+                break;
+            }
+            self.nodes[k] = w;
+        }
+    }
+
+    #[inline]
+    fn peek(&mut self) -> (usize, f64) {
+        let (t, leaf) = self.nodes[1];
+        (leaf as usize, t)
+    }
+
+    fn heap_bytes(&self) -> usize {
+        self.nodes.capacity() * std::mem::size_of::<(f64, u32)>()
+    }
+}
+
+/// The earlier of two (time, leaf) entries; on equal times the lower leaf wins, so every queue agrees.
+#[inline]
+fn winner(a: (f64, u32), b: (f64, u32)) -> (f64, u32) {
+    if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a }
+}
+
+/// The reference queue: a plain array scanned in full at every peek. O(N), obviously right.
+#[derive(Clone, Debug)]
+pub struct LinearScan {
+    times: Vec<f64>,
+}
+
+impl EventQueue for LinearScan {
+    fn with_leaves(n: usize) -> Self {
+        LinearScan { times: vec![f64::INFINITY; n] }
+    }
+
+    fn set(&mut self, leaf: usize, time: f64) {
+        self.times[leaf] = time;
+    }
+
+    fn peek(&mut self) -> (usize, f64) {
+        let mut best = (f64::INFINITY, 0u32);
+        for (k, &t) in self.times.iter().enumerate() {
+            best = winner(best, (t, k as u32));
+        }
+        (best.1 as usize, best.0)
+    }
+
+    fn heap_bytes(&self) -> usize {
+        self.times.capacity() * 8
+    }
+}

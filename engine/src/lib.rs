@@ -1,0 +1,43 @@
+//! # engine: event-driven molecular dynamics of hard disks
+//!
+//! The simulator of Marín, Risso & Cordero (1993) described in §1.3 of Cordero & Risso, *Microscopic
+//! Computer Simulation of Fluids*: disks that fly freely (or fall, under gravity) between discrete
+//! events, a future event list made of one short list per disk and a complete binary tree over their
+//! minima, algorithm cells with cell-crossing events, and lazily updated particle clocks.
+//!
+//! ```
+//! use engine::{init, Free, Scene, Simulation, Walls};
+//! use rand::SeedableRng;
+//! let n = 100;
+//! let l = init::square_box_side(n, 0.3, 1.0);
+//! let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
+//! let r = init::positions(n, [l, l], [true, true], 1.0, init::Placement::Triangular, &mut rng).unwrap();
+//! let disks = init::disks_of_one_species(&r, 1.0, 1.0, &mut rng);
+//! let mut sim: Simulation = Simulation::new(&Scene::new(l, l, Walls::periodic()), &disks, Free, 1).unwrap();
+//! sim.run_collisions(10_000, &mut ());
+//! assert!((sim.kinetic_energy() - 100.0).abs() < 1e-9);
+//! ```
+#![warn(missing_docs)]
+
+pub mod cells;
+pub mod error;
+pub mod fel;
+pub mod flight;
+pub mod init;
+pub mod observe;
+pub mod particles;
+pub mod prediction;
+pub mod simulation;
+pub mod stats;
+pub mod theory;
+pub mod vec2;
+pub mod walls;
+
+pub use error::InputError;
+pub use fel::{Cbt, EventQueue, LinearScan};
+pub use flight::{Flight, Free, Gravity};
+pub use observe::{Observer, SpeedHistogram};
+pub use particles::{Particle, Species};
+pub use simulation::{Counters, Disk, Outcome, Scene, Simulation, WallTally};
+pub use vec2::Vec2;
+pub use walls::{Side, Wall, Walls};

@@ -1,0 +1,675 @@
+//! The event loop of the notes' Fig. 2 over the data structures of §1.3.
+//!
+//! [`Simulation::step`] is the whole algorithm: take the root of the queue (1), drop it if stale, bring
+//! the disks involved to the present (2), apply the rule of the event (3), predict their new events (4)
+//! and put the new local minima back into the queue (5).
+
+use crate::cells::Cells;
+use crate::error::InputError;
+use crate::fel::{Cbt, Event, EventLists, EventQueue, MAX_DISKS, Target};
+use crate::flight::{Flight, Free};
+use crate::observe::Observer;
+use crate::particles::{Particle, Species};
+use crate::prediction::{linear_exit_time, pair_time};
+use crate::vec2::Vec2;
+use crate::walls::{Side, Walls};
+use rand::SeedableRng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+/// A disk to put in the box: position, velocity and species index.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Disk {
+    /// Position.
+    pub r: Vec2,
+    /// Velocity.
+    pub v: Vec2,
+    /// Index into the species table.
+    pub species: usize,
+}
+
+/// The box and what is in it: everything a [`Simulation`] needs besides the law of flight.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    /// Box width L_X.
+    pub lx: f64,
+    /// Box height L_Y.
+    pub ly: f64,
+    /// The four sides.
+    pub walls: Walls,
+    /// Species table.
+    pub species: Vec<Species>,
+    /// Number of timer leaves (measurement, snapshot or stop events scheduled by the caller).
+    pub timers: usize,
+}
+
+impl Scene {
+    /// An `lx × ly` box of unit disks with the given walls and no timers.
+    pub fn new(lx: f64, ly: f64, walls: Walls) -> Self {
+        Scene { lx, ly, walls, species: vec![Species::UNIT], timers: 0 }
+    }
+}
+
+/// What one call of [`Simulation::step`] did.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Outcome {
+    /// Disks `i` and `j` collided.
+    Collision(usize, usize),
+    /// Disk `i` hit the wall on the given side.
+    Wall(usize, Side),
+    /// Disk `i` crossed into a new algorithm cell.
+    Crossing(usize),
+    /// Timer `k` went off.
+    Timer(usize),
+    /// Nothing will ever happen again (every disk at rest, no timer set).
+    Quiescent,
+}
+
+/// How many events of each kind have been executed, and how many were found stale.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Counters {
+    /// Disk–disk collisions.
+    pub collisions: u64,
+    /// Disk–wall collisions.
+    pub wall_hits: u64,
+    /// Cell crossings.
+    pub crossings: u64,
+    /// Timer events.
+    pub timers: u64,
+    /// Disk events dropped because the partner's velocity had changed since prediction.
+    pub stale: u64,
+    /// Events dropped from a full per-disk list (each is recovered by a re-prediction, see
+    /// [`EventLists`]).
+    pub overflows: u64,
+}
+
+/// Momentum and energy that one wall gave the gas, summed over its hits.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WallTally {
+    /// Number of hits.
+    pub hits: u64,
+    /// Momentum given to the gas.
+    pub momentum: Vec2,
+    /// Energy given to the gas.
+    pub energy: f64,
+}
+
+/// Rebase the clocks after this many events per disk (keeps event times O(1), so no digits are lost).
+const REBASE_EVENTS_PER_DISK: u64 = 16;
+
+/// The simulator: disks in a box under a law of flight `F`, with future event list queue `Q`.
+#[derive(Clone, Debug)]
+pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt> {
+    flight: F,
+    walls: Walls,
+    l: [f64; 2],
+    species: Vec<Species>,
+    /// Contact distance (σ_a + σ_b)/2 for each species pair, row-major.
+    contact: Vec<f64>,
+    particles: Vec<Particle>,
+    lists: EventLists,
+    cells: Cells,
+    queue: Q,
+    timers: Vec<f64>,
+    now: f64,
+    origin: f64,
+    rng: Xoshiro256PlusPlus,
+    counters: Counters,
+    virial: f64,
+    tally: [WallTally; 4],
+    events_since_rebase: u64,
+}
+
+impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
+    /// Builds the simulation from a scene, the disks in it, the law of flight and a seed for the
+    /// random numbers of thermal walls. Checks every parameter and the initial state (inside the box,
+    /// no overlaps) and initialises the future event list (Fig. 2, steps 0a and 0b).
+    pub fn new(scene: &Scene, disks: &[Disk], flight: F, seed: u64) -> Result<Self, InputError> {
+        let n = disks.len();
+        if n == 0 {
+            return Err(InputError::range("n", 0, "n ≥ 1"));
+        }
+        if n + scene.timers >= MAX_DISKS {
+            return Err(InputError::range("n", n, format!("n < {MAX_DISKS}")));
+        }
+        for (name, l) in [("box width", scene.lx), ("box height", scene.ly)] {
+            if !(l > 0.0 && l.is_finite()) {
+                return Err(InputError::range(name, l, "a finite length > 0"));
+            }
+        }
+        scene.walls.validate()?;
+        let g = flight.g();
+        if !(g >= 0.0 && g.is_finite()) {
+            return Err(InputError::range("g", g, "g ≥ 0 (finite), pointing to −y"));
+        }
+        if g > 0.0 && scene.walls.periodic_axis(1) {
+            return Err(InputError::Contradiction(
+                "walls: gravity along y needs a floor and a ceiling, not periodic bottom/top".into(),
+            ));
+        }
+        if scene.species.is_empty() {
+            return Err(InputError::range("species", 0, "at least one species"));
+        }
+        for s in &scene.species {
+            if !(s.mass > 0.0 && s.mass.is_finite()) {
+                return Err(InputError::range("mass", s.mass, "m > 0 (finite)"));
+            }
+            if !(s.sigma > 0.0 && s.sigma.is_finite()) {
+                return Err(InputError::range("sigma", s.sigma, "σ > 0 (finite)"));
+            }
+        }
+        let ns = scene.species.len();
+        let mut contact = vec![0.0; ns * ns];
+        for a in 0..ns {
+            for b in 0..ns {
+                contact[a * ns + b] = 0.5 * (scene.species[a].sigma + scene.species[b].sigma);
+            }
+        }
+        let range = contact.iter().copied().fold(0.0, f64::max);
+        let l = [scene.lx, scene.ly];
+        let periodic = [scene.walls.periodic_axis(0), scene.walls.periodic_axis(1)];
+        let mut cells = Cells::new(l, periodic, range, n)?;
+
+        let mut particles = Vec::with_capacity(n);
+        for (i, d) in disks.iter().enumerate() {
+            let s = scene.species.get(d.species).ok_or_else(|| {
+                InputError::range("species", d.species, format!("an index below {ns}"))
+            })?;
+            if !(d.v.x.is_finite() && d.v.y.is_finite()) {
+                return Err(InputError::range("velocity", format!("{:?} (disk {i})", d.v), "finite"));
+            }
+            let mut r = d.r;
+            for a in 0..2 {
+                let x = r.get_mut(a);
+                let ok = if periodic[a] {
+                    *x = x.rem_euclid(l[a]);
+                    x.is_finite()
+                } else {
+                    *x >= 0.5 * s.sigma && *x <= l[a] - 0.5 * s.sigma
+                };
+                if !ok {
+                    return Err(InputError::range(
+                        "position",
+                        format!("{:?} (disk {i})", d.r),
+                        "inside the box, at least σ/2 from every wall",
+                    ));
+                }
+            }
+            let cell = cells.locate(r);
+            cells.insert(i, cell);
+            particles.push(Particle {
+                r,
+                v: d.v,
+                t: 0.0,
+                counter: 0,
+                cell: cell as u32,
+                species: d.species as u32,
+            });
+        }
+        let mut sim = Simulation {
+            flight,
+            walls: scene.walls,
+            l,
+            species: scene.species.clone(),
+            contact,
+            particles,
+            lists: EventLists::new(n, EventLists::DEFAULT_CAPACITY),
+            cells,
+            queue: Q::with_leaves(n + scene.timers),
+            timers: vec![f64::INFINITY; scene.timers],
+            now: 0.0,
+            origin: 0.0,
+            rng: Xoshiro256PlusPlus::seed_from_u64(seed),
+            counters: Counters::default(),
+            virial: 0.0,
+            tally: [WallTally::default(); 4],
+            events_since_rebase: 0,
+        };
+        let closest = sim.min_contact_ratio();
+        if closest < 1.0 - 1e-12 {
+            return Err(InputError::range(
+                "initial state",
+                format!("closest pair at {closest:.6} × contact distance"),
+                "no overlapping disks",
+            ));
+        }
+        for i in 0..n {
+            sim.predict_all(i, None);
+            sim.queue.set(i, sim.lists.min_time(i));
+        }
+        Ok(sim)
+    }
+
+    /// Executes the next event, skipping stale ones, with no observer.
+    pub fn step(&mut self) -> Outcome {
+        self.step_observed(&mut ())
+    }
+
+    /// Executes the next event (Fig. 2, steps 1–5), reporting what happened to `obs`.
+    pub fn step_observed<O: Observer>(&mut self, obs: &mut O) -> Outcome {
+        if self.events_since_rebase > REBASE_EVENTS_PER_DISK * self.particles.len() as u64 {
+            self.rebase();
+        }
+        self.events_since_rebase += 1;
+        loop {
+            // 1. the next event is the root of the queue
+            let (leaf, time) = self.queue.peek();
+            if time == f64::INFINITY {
+                return Outcome::Quiescent;
+            }
+            self.now = time.max(self.now);
+            let n = self.particles.len();
+            if leaf >= n {
+                let k = leaf - n;
+                self.timers[k] = f64::INFINITY;
+                self.queue.set(leaf, f64::INFINITY);
+                self.counters.timers += 1;
+                return Outcome::Timer(k);
+            }
+            let i = leaf;
+            let event = self.lists.pop_min(i).expect("a leaf with a finite time has an event");
+            // 2–5 for the kind of event at hand
+            return match event.target() {
+                Target::Disk { partner, counter } => {
+                    let j = partner as usize;
+                    if self.particles[j].counter != counter {
+                        self.counters.stale += 1;
+                        self.queue.set(i, self.lists.min_time(i));
+                        continue;
+                    }
+                    self.collide(i, j, obs);
+                    Outcome::Collision(i, j)
+                }
+                Target::Wall(side) => {
+                    self.hit_wall(i, side, obs);
+                    Outcome::Wall(i, side)
+                }
+                Target::Cross(side) => {
+                    self.cross(i, side, obs);
+                    Outcome::Crossing(i)
+                }
+                Target::Repredict => {
+                    self.advance(i, obs);
+                    self.lists.clear(i);
+                    self.predict_all(i, None);
+                    self.queue.set(i, self.lists.min_time(i));
+                    continue;
+                }
+            };
+        }
+    }
+
+    /// Runs until `collisions` more disk–disk collisions have happened (or nothing can happen).
+    pub fn run_collisions<O: Observer>(&mut self, collisions: u64, obs: &mut O) {
+        let target = self.counters.collisions + collisions;
+        while self.counters.collisions < target {
+            if self.step_observed(obs) == Outcome::Quiescent {
+                break;
+            }
+        }
+    }
+
+    /// Elastic collision of `i` and `j`: the impulse along the line of centres that conserves momentum
+    /// and kinetic energy, dp = −2μ (v·r) r / r² on `i`.
+    fn collide<O: Observer>(&mut self, i: usize, j: usize, obs: &mut O) {
+        self.advance(i, obs);
+        self.advance(j, obs);
+        let (pi, pj) = (self.particles[i], self.particles[j]);
+        let r = self.nearest_image(pi.r - pj.r);
+        let v = pi.v - pj.v;
+        let (mi, mj) = (self.mass(i), self.mass(j));
+        let two_mu = 2.0 * mi * mj / (mi + mj);
+        let dp = (-two_mu * r.dot(v) / r.norm2()) * r;
+        self.particles[i].v += (1.0 / mi) * dp;
+        self.particles[j].v -= (1.0 / mj) * dp;
+        self.virial += r.dot(dp);
+        self.counters.collisions += 1;
+        obs.collision(i, j, r, dp);
+        for a in [i, j] {
+            self.particles[a].counter = self.particles[a].counter.wrapping_add(1);
+            self.lists.clear(a);
+        }
+        // Having just parted, i and j cannot meet again before one of them crosses a cell boundary.
+        self.predict_all(i, Some(j));
+        self.predict_all(j, Some(i));
+        self.queue.set(i, self.lists.min_time(i));
+        self.queue.set(j, self.lists.min_time(j));
+    }
+
+    /// Disk `i` reaches the wall on `side`: the wall's rule gives its new velocity.
+    fn hit_wall<O: Observer>(&mut self, i: usize, side: Side, obs: &mut O) {
+        self.advance(i, obs);
+        let axis = side.axis();
+        let level = self.wall_level(i, side);
+        let m = self.mass(i);
+        let p = &mut self.particles[i];
+        *p.r.get_mut(axis) = level;
+        let old = p.v;
+        p.v = self.walls.side(side).bounce(side, old, m, &mut self.rng);
+        p.counter = p.counter.wrapping_add(1);
+        let dp = m * (p.v - old);
+        let de = 0.5 * m * (p.v.norm2() - old.norm2());
+        let tally = &mut self.tally[side as usize];
+        tally.hits += 1;
+        tally.momentum += dp;
+        tally.energy += de;
+        self.counters.wall_hits += 1;
+        obs.wall(i, side, dp, de);
+        self.lists.clear(i);
+        self.predict_all(i, None);
+        self.queue.set(i, self.lists.min_time(i));
+    }
+
+    /// Disk `i` leaves its cell through `side`: move it to the next cell and add the events with the
+    /// disks that just became neighbours (the three cells beyond the new one) and its next boundary.
+    fn cross<O: Observer>(&mut self, i: usize, side: Side, obs: &mut O) {
+        self.advance(i, obs);
+        let (axis, upper) = (side.axis(), side.is_upper());
+        let old = self.particles[i].cell as usize;
+        let (new, wraps) = self.cells.across(old, axis, upper).expect("a crossing has a cell beyond");
+        if wraps {
+            let shift = if upper { -self.l[axis] } else { self.l[axis] };
+            *self.particles[i].r.get_mut(axis) += shift;
+        }
+        self.cells.remove(i, old);
+        self.cells.insert(i, new);
+        self.particles[i].cell = new as u32;
+        self.counters.crossings += 1;
+        let c = self.cells.coords(new);
+        let ahead = if upper { 1 } else { -1 };
+        for side_step in -1..=1 {
+            let (dx, dy) = if axis == 0 { (ahead, side_step) } else { (side_step, ahead) };
+            if let Some(nb) = self.cells.offset(c, dx, dy) {
+                self.predict_with_cell(i, nb.cell, nb.shift, None);
+            }
+        }
+        self.predict_boundary(i);
+        self.queue.set(i, self.lists.min_time(i));
+    }
+
+    /// Brings disk `i` to the present along its flight (lazy update, Fig. 2 step 2).
+    #[inline]
+    fn advance<O: Observer>(&mut self, i: usize, obs: &mut O) {
+        let p = &mut self.particles[i];
+        let dt = self.now - p.t;
+        if dt > 0.0 {
+            obs.flight(i, p, dt);
+            (p.r, p.v) = self.flight.advance(p.r, p.v, dt);
+        }
+        p.t = self.now;
+    }
+
+    /// Predicts every event of `i` in its neighbourhood (own cell and the eight around it), plus its
+    /// next boundary (cell side or wall). `skip` is a partner known not to be met first.
+    fn predict_all(&mut self, i: usize, skip: Option<usize>) {
+        let c = self.cells.coords(self.particles[i].cell as usize);
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                if let Some(nb) = self.cells.offset(c, dx, dy) {
+                    self.predict_with_cell(i, nb.cell, nb.shift, skip);
+                }
+            }
+        }
+        self.predict_boundary(i);
+    }
+
+    /// Predicts the collisions of `i` (already at the present) with the disks of `cell`, seen through
+    /// the periodic `shift`.
+    #[inline]
+    fn predict_with_cell(&mut self, i: usize, cell: usize, shift: Vec2, skip: Option<usize>) {
+        let pi = self.particles[i];
+        let ns = self.species.len();
+        let row = pi.species as usize * ns;
+        let (particles, lists, cells) = (&self.particles, &mut self.lists, &self.cells);
+        let (now, flight, contact) = (self.now, self.flight, &self.contact);
+        let overflows = &mut self.counters.overflows;
+        cells.for_each_in(cell, |k| {
+            if k == i || Some(k) == skip {
+                return;
+            }
+            let pk = &particles[k];
+            let (rk, vk) = flight.advance(pk.r, pk.v, now - pk.t);
+            let sigma = contact[row + pk.species as usize];
+            if let Some(dt) = pair_time(pi.r - (rk + shift), pi.v - vk, sigma) {
+                let target = Target::Disk { partner: k as u32, counter: pk.counter };
+                if !lists.push(i, Event::new(now + dt, target)) {
+                    *overflows += 1;
+                }
+            }
+        });
+    }
+
+    /// Predicts when `i` (at the present) leaves its cell, and whether through a wall: in a cell at a
+    /// wall, that side's level is where the disk's rim touches the wall.
+    fn predict_boundary(&mut self, i: usize) {
+        let p = self.particles[i];
+        let c = self.cells.coords(p.cell as usize);
+        let mut best: Option<(f64, Side, bool)> = None;
+        for axis in 0..2 {
+            let (mut lo, mut hi) = self.cells.bounds(axis, c[axis]);
+            let walled = !self.walls.periodic_axis(axis);
+            let at_lo = walled && c[axis] == 0;
+            let at_hi = walled && c[axis] + 1 == self.cells.m[axis];
+            if at_lo {
+                lo = self.wall_level(i, Side::of(axis, false));
+            }
+            if at_hi {
+                hi = self.wall_level(i, Side::of(axis, true));
+            }
+            let exit = if axis == 0 {
+                linear_exit_time(p.r.x, p.v.x, lo, hi)
+            } else {
+                self.flight.exit_time_y(p.r.y, p.v.y, lo, hi)
+            };
+            if let Some((dt, upper)) = exit
+                && best.is_none_or(|(t, _, _)| dt < t)
+            {
+                best = Some((dt, Side::of(axis, upper), if upper { at_hi } else { at_lo }));
+            }
+        }
+        if let Some((dt, side, wall)) = best {
+            let target = if wall { Target::Wall(side) } else { Target::Cross(side) };
+            if !self.lists.push(i, Event::new(self.now + dt, target)) {
+                self.counters.overflows += 1;
+            }
+        }
+    }
+
+    /// The coordinate of the centre of disk `i` when it touches the wall on `side`.
+    #[inline]
+    fn wall_level(&self, i: usize, side: Side) -> f64 {
+        let half = 0.5 * self.species[self.particles[i].species as usize].sigma;
+        if side.is_upper() { self.l[side.axis()] - half } else { half }
+    }
+
+    #[inline]
+    fn mass(&self, i: usize) -> f64 {
+        self.species[self.particles[i].species as usize].mass
+    }
+
+    /// The separation vector reduced to its nearest periodic image.
+    #[inline]
+    fn nearest_image(&self, mut r: Vec2) -> Vec2 {
+        for a in 0..2 {
+            if self.walls.periodic_axis(a) {
+                let x = r.get_mut(a);
+                *x -= self.l[a] * (*x / self.l[a]).round();
+            }
+        }
+        r
+    }
+
+    /// Moves the clock origin to the present: every stored time shifts by −now, so the times between
+    /// events keep their digits however long the run.
+    fn rebase(&mut self) {
+        let dt = self.now;
+        for p in &mut self.particles {
+            p.t -= dt;
+        }
+        self.lists.shift(dt);
+        for t in &mut self.timers {
+            *t -= dt;
+        }
+        self.origin += dt;
+        self.now = 0.0;
+        for i in 0..self.particles.len() {
+            self.queue.set(i, self.lists.min_time(i));
+        }
+        let n = self.particles.len();
+        for (k, &t) in self.timers.iter().enumerate() {
+            self.queue.set(n + k, t);
+        }
+        self.events_since_rebase = 0;
+    }
+
+    /// Schedules timer `k` to go off at absolute time `t` (replacing any earlier setting).
+    pub fn set_timer(&mut self, k: usize, t: f64) {
+        let rel = t - self.origin;
+        self.timers[k] = rel;
+        self.queue.set(self.particles.len() + k, rel);
+    }
+
+    /// Brings every disk to the present, reporting the flights to `obs` (needed before reading positions
+    /// or closing a time average).
+    pub fn sync<O: Observer>(&mut self, obs: &mut O) {
+        for i in 0..self.particles.len() {
+            self.advance(i, obs);
+        }
+    }
+
+    /// Current time since the start of the run.
+    pub fn time(&self) -> f64 {
+        self.origin + self.now
+    }
+
+    /// Number of disks.
+    pub fn len(&self) -> usize {
+        self.particles.len()
+    }
+
+    /// Whether there are no disks (never, for a built simulation).
+    pub fn is_empty(&self) -> bool {
+        self.particles.is_empty()
+    }
+
+    /// The disks as stored: each exact at its own clock `t` (see [`Simulation::state`]).
+    pub fn particles(&self) -> &[Particle] {
+        &self.particles
+    }
+
+    /// Position and velocity of disk `i` at the present, without moving it.
+    pub fn state(&self, i: usize) -> (Vec2, Vec2) {
+        let p = &self.particles[i];
+        self.flight.advance(p.r, p.v, self.now - p.t)
+    }
+
+    /// Mass and diameter of disk `i`.
+    pub fn species_of(&self, i: usize) -> Species {
+        self.species[self.particles[i].species as usize]
+    }
+
+    /// Box lengths.
+    pub fn box_size(&self) -> [f64; 2] {
+        self.l
+    }
+
+    /// The four sides.
+    pub fn walls(&self) -> Walls {
+        self.walls
+    }
+
+    /// The law of flight.
+    pub fn flight(&self) -> F {
+        self.flight
+    }
+
+    /// Counts of executed and stale events.
+    pub fn counters(&self) -> Counters {
+        self.counters
+    }
+
+    /// Σ r_ij · Δp_i over all collisions so far: the collisional virial (notes §1.3, DESIGN.md), from
+    /// which p A = N k_B T + virial / (d τ).
+    pub fn virial(&self) -> f64 {
+        self.virial
+    }
+
+    /// What each wall gave the gas so far, indexed by [`Side`].
+    pub fn wall_tally(&self) -> [WallTally; 4] {
+        self.tally
+    }
+
+    /// The algorithm cells.
+    pub fn cells(&self) -> &Cells {
+        &self.cells
+    }
+
+    /// The per-disk event lists.
+    pub fn event_lists(&self) -> &EventLists {
+        &self.lists
+    }
+
+    /// Total kinetic energy at the present.
+    pub fn kinetic_energy(&self) -> f64 {
+        (0..self.len()).map(|i| 0.5 * self.species_of(i).mass * self.state(i).1.norm2()).sum()
+    }
+
+    /// Potential energy in the gravity field, Σ m g y, at the present.
+    pub fn potential_energy(&self) -> f64 {
+        let g = self.flight.g();
+        (0..self.len()).map(|i| self.species_of(i).mass * g * self.state(i).0.y).sum()
+    }
+
+    /// Total momentum at the present.
+    pub fn momentum(&self) -> Vec2 {
+        (0..self.len()).fold(Vec2::ZERO, |acc, i| acc + self.species_of(i).mass * self.state(i).1)
+    }
+
+    /// Kinetic temperature 2K/(d N) (notes eq 26, d = 2, k_B = 1).
+    pub fn temperature(&self) -> f64 {
+        self.kinetic_energy() / self.len() as f64
+    }
+
+    /// Smallest pair distance over contact distance, at the present (≥ 1 unless disks overlap).
+    pub fn min_contact_ratio(&self) -> f64 {
+        let mut best = f64::INFINITY;
+        let ns = self.species.len();
+        for i in 0..self.len() {
+            let (ri, _) = self.state(i);
+            let si = self.particles[i].species as usize;
+            let c = self.cells.coords(self.particles[i].cell as usize);
+            for dy in -1..=1 {
+                for dx in -1..=1 {
+                    let Some(nb) = self.cells.offset(c, dx, dy) else { continue };
+                    self.cells.for_each_in(nb.cell, |k| {
+                        if k > i {
+                            let (rk, _) = self.state(k);
+                            let sigma = self.contact[si * ns + self.particles[k].species as usize];
+                            best = best.min((ri - rk - nb.shift).norm() / sigma);
+                        }
+                    });
+                }
+            }
+        }
+        best
+    }
+
+    /// The next event the future event list holds for disk `i`, as (time, target); for tests and tools.
+    pub fn next_event_of(&self, i: usize) -> Option<Event> {
+        self.lists
+            .events(i)
+            .iter()
+            .filter(|e| match e.target() {
+                Target::Disk { partner, counter } => self.particles[partner as usize].counter == counter,
+                _ => true,
+            })
+            .min_by(|a, b| a.time.total_cmp(&b.time))
+            .map(|e| Event::new(e.time + self.origin, e.target()))
+    }
+
+    /// Bytes of memory held per disk by the engine's arrays and lists.
+    pub fn bytes_per_particle(&self) -> f64 {
+        let fixed = std::mem::size_of::<Particle>() + 8; // particles, and the cells' two link arrays
+        let heap = self.lists.heap_bytes() + self.queue.heap_bytes() + 4 * self.cells.len();
+        heap as f64 / self.len() as f64 + fixed as f64
+    }
+}

@@ -1,0 +1,35 @@
+//! Shared set-ups for the cross-crate tests: the same initial state handed to the engine and to the
+//! reference solutions.
+
+use engine::{Disk, Free, Scene, Simulation, Walls, init};
+use rand::SeedableRng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+use solutions::problem_1_4::HardDisks;
+
+/// A seeded generator (named, so streams never change under us).
+pub fn rng(seed: u64) -> Xoshiro256PlusPlus {
+    Xoshiro256PlusPlus::seed_from_u64(seed)
+}
+
+/// Unit disks at area density `rho` in a square box, on a lattice (or at random when `random`), with
+/// Maxwellian velocities at T = 1.
+pub fn square_box_disks(n: usize, rho: f64, periodic: bool, random: bool, seed: u64) -> (f64, Vec<Disk>) {
+    let l = init::square_box_side(n, rho, 1.0);
+    let mut g = rng(seed);
+    let placement = if random { init::Placement::Random } else { init::Placement::Triangular };
+    let r = init::positions(n, [l, l], [periodic; 2], 1.0, placement, &mut g).expect("placeable");
+    (l, init::disks_of_one_species(&r, 1.0, 1.0, &mut g))
+}
+
+/// The engine on that state (CBT queue, free flight).
+pub fn engine_for(l: f64, disks: &[Disk], periodic: bool) -> Simulation {
+    let walls = if periodic { Walls::periodic() } else { Walls::specular() };
+    Simulation::new(&Scene::new(l, l, walls), disks, Free, 7).expect("valid scene")
+}
+
+/// The O(N²) reference program on the same state.
+pub fn solution_for(l: f64, disks: &[Disk], periodic: bool) -> HardDisks {
+    let r = disks.iter().map(|d| [d.r.x, d.r.y]).collect();
+    let v = disks.iter().map(|d| [d.v.x, d.v.y]).collect();
+    HardDisks::new(r, v, l, 1.0, periodic)
+}

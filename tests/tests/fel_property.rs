@@ -1,0 +1,62 @@
+//! Invalidation and ordering: the CBT always names the same next event as a full linear scan.
+
+use engine::fel::{Event, EventLists, Target};
+use engine::{Cbt, EventQueue, LinearScan, Side};
+use proptest::prelude::*;
+
+proptest! {
+    #[test]
+    fn cbt_root_equals_linear_scan_after_any_updates(
+        leaves in 1usize..70,
+        updates in prop::collection::vec((0usize..70, prop_oneof![Just(f64::INFINITY), 0.0f64..100.0]), 1..300),
+    ) {
+        let mut cbt = Cbt::with_leaves(leaves);
+        let mut scan = LinearScan::with_leaves(leaves);
+        for (leaf, t) in updates {
+            let leaf = leaf % leaves;
+            cbt.set(leaf, t);
+            scan.set(leaf, t);
+            prop_assert_eq!(cbt.peek(), scan.peek());
+        }
+    }
+
+    #[test]
+    fn event_lists_pop_in_time_order_and_recover_dropped_events_at_the_horizon(
+        times in prop::collection::vec(0.0f64..100.0, 1..40),
+        capacity in 1usize..8,
+    ) {
+        let mut lists = EventLists::new(1, capacity);
+        for (k, &t) in times.iter().enumerate() {
+            lists.push(0, Event::new(t, Target::Disk { partner: k as u32, counter: 0 }));
+        }
+        // popped in order; once the horizon comes up, everything later is dropped, to be re-predicted
+        let mut sorted = times.clone();
+        sorted.sort_by(f64::total_cmp);
+        let mut last = f64::NEG_INFINITY;
+        let mut popped = 0;
+        while let Some(e) = lists.pop_min(0) {
+            prop_assert!(e.time >= last);
+            last = e.time;
+            if e.target() == Target::Repredict {
+                prop_assert!(times.len() > capacity);
+                prop_assert_eq!(e.time, sorted[popped]);
+                break;
+            }
+            prop_assert_eq!(e.time, sorted[popped]);
+            popped += 1;
+        }
+        prop_assert!(popped >= capacity.min(times.len()));
+    }
+}
+
+#[test]
+fn packed_events_keep_their_targets() {
+    for target in [
+        Target::Disk { partner: 12345, counter: 7 },
+        Target::Wall(Side::Top),
+        Target::Cross(Side::Left),
+        Target::Repredict,
+    ] {
+        assert_eq!(Event::new(1.5, target).target(), target);
+    }
+}
