@@ -1,0 +1,71 @@
+//! `summary.json` and CSV files in the `--out` folder.
+//!
+//! `summary.json` holds `"inputs"`, `"run"` and `"results"`; each result is
+//! `{"value": x, "stderr": s, "reference": r, "source": "…"}` (DESIGN.md, "Headline keys").
+
+use serde_json::{Map, Value, json};
+use std::path::{Path, PathBuf};
+
+/// A headline number with its error bar and what it is compared with.
+pub struct Headline {
+    /// Measured value.
+    pub value: f64,
+    /// Standard error, where one applies.
+    pub stderr: Option<f64>,
+    /// Reference value (theory or the notes), where one exists.
+    pub reference: Option<f64>,
+    /// Where the reference comes from (equation, table), or how the error bar was made.
+    pub source: String,
+}
+
+/// The summary of one run, filled in as the run goes and written once at the end.
+#[derive(Default)]
+pub struct Summary {
+    inputs: Map<String, Value>,
+    run: Map<String, Value>,
+    results: Map<String, Value>,
+}
+
+impl Summary {
+    /// Records an input parameter.
+    pub fn input(&mut self, key: &str, value: impl Into<Value>) {
+        self.inputs.insert(key.into(), value.into());
+    }
+
+    /// Records a fact about the run (cost, counts).
+    pub fn run(&mut self, key: &str, value: impl Into<Value>) {
+        self.run.insert(key.into(), value.into());
+    }
+
+    /// Records a headline result.
+    pub fn result(&mut self, key: &str, h: Headline) {
+        let num = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
+        let v = json!({
+            "value": num(h.value),
+            "stderr": h.stderr.map_or(Value::Null, num),
+            "reference": h.reference.map_or(Value::Null, num),
+            "source": h.source,
+        });
+        self.results.insert(key.into(), v);
+    }
+
+    /// Writes `summary.json` into `dir`.
+    pub fn write(&self, dir: &Path) -> std::io::Result<PathBuf> {
+        let path = dir.join("summary.json");
+        let v = json!({ "inputs": self.inputs, "run": self.run, "results": self.results });
+        std::fs::write(&path, serde_json::to_string_pretty(&v)? + "\n")?;
+        Ok(path)
+    }
+}
+
+/// Writes a CSV file with a header row and numeric rows.
+pub fn write_csv(dir: &Path, name: &str, header: &[&str], rows: &[Vec<f64>]) -> std::io::Result<PathBuf> {
+    let path = dir.join(name);
+    let mut w = csv::Writer::from_path(&path)?;
+    w.write_record(header)?;
+    for row in rows {
+        w.write_record(row.iter().map(|x| x.to_string()))?;
+    }
+    w.flush()?;
+    Ok(path)
+}

@@ -1,0 +1,131 @@
+//! Line and point charts with error bars, written as PNG and SVG with an embedded font (DejaVu Sans),
+//! so no system font is needed (DESIGN.md, tooling facts).
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::Path;
+use std::sync::Once;
+
+/// How a series is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// A continuous curve (theory).
+    Line,
+    /// Markers with optional error bars (data).
+    Points,
+}
+
+/// One series of a chart.
+pub struct Series {
+    /// Legend label.
+    pub label: String,
+    /// (x, y) points.
+    pub points: Vec<(f64, f64)>,
+    /// Error bar (one standard error) per point, if any.
+    pub errors: Option<Vec<f64>>,
+    /// Drawing style.
+    pub style: Style,
+}
+
+/// A chart: axes with labels (with units) and a legend.
+pub struct Chart {
+    /// Title.
+    pub title: String,
+    /// x axis label.
+    pub x_label: String,
+    /// y axis label.
+    pub y_label: String,
+    /// Series drawn in order.
+    pub series: Vec<Series>,
+}
+
+fn register_fonts() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
+    });
+}
+
+const COLOURS: [RGBColor; 5] = [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189), RGBColor(255, 127, 14)];
+
+impl Chart {
+    /// Writes `<stem>.png` and `<stem>.svg` into `dir`.
+    pub fn write(&self, dir: &Path, stem: &str) -> Result<(), Box<dyn std::error::Error>> {
+        register_fonts();
+        let png = dir.join(format!("{stem}.png"));
+        let svg = dir.join(format!("{stem}.svg"));
+        self.draw(BitMapBackend::new(&png, (900, 600)).into_drawing_area())?;
+        self.draw(SVGBackend::new(&svg, (900, 600)).into_drawing_area())?;
+        Ok(())
+    }
+
+    fn ranges(&self) -> ((f64, f64), (f64, f64)) {
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        for s in &self.series {
+            for (k, &(x, y)) in s.points.iter().enumerate() {
+                let e = s.errors.as_ref().map_or(0.0, |e| e[k]);
+                x0 = x0.min(x);
+                x1 = x1.max(x);
+                y0 = y0.min(y - e);
+                y1 = y1.max(y + e);
+            }
+        }
+        let pad = |a: f64, b: f64| {
+            let d = if b > a { 0.05 * (b - a) } else { 1.0 };
+            (a - d, b + d)
+        };
+        (pad(x0, x1), pad(y0.min(0.0).max(y0 - (y1 - y0)), y1))
+    }
+
+    fn draw<DB: DrawingBackend>(&self, area: DrawingArea<DB, Shift>) -> Result<(), Box<dyn std::error::Error>>
+    where
+        DB::ErrorType: 'static,
+    {
+        area.fill(&WHITE)?;
+        let ((x0, x1), (y0, y1)) = self.ranges();
+        let mut chart = ChartBuilder::on(&area)
+            .caption(&self.title, ("sans-serif", 24))
+            .margin(15)
+            .x_label_area_size(50)
+            .y_label_area_size(70)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+        chart
+            .configure_mesh()
+            .x_desc(&self.x_label)
+            .y_desc(&self.y_label)
+            .label_style(("sans-serif", 16))
+            .axis_desc_style(("sans-serif", 18))
+            .draw()?;
+        for (k, s) in self.series.iter().enumerate() {
+            let colour = COLOURS[k % COLOURS.len()];
+            match s.style {
+                Style::Line => {
+                    chart
+                        .draw_series(LineSeries::new(s.points.iter().copied(), colour.stroke_width(2)))?
+                        .label(&s.label)
+                        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2)));
+                }
+                Style::Points => {
+                    if let Some(errors) = &s.errors {
+                        chart.draw_series(s.points.iter().zip(errors).map(|(&(x, y), &e)| {
+                            ErrorBar::new_vertical(x, y - e, y, y + e, colour.filled(), 6)
+                        }))?;
+                    }
+                    chart
+                        .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, colour.filled())))?
+                        .label(&s.label)
+                        .legend(move |(x, y)| Circle::new((x + 10, y), 4, colour.filled()));
+                }
+            }
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 16))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()?;
+        area.present()?;
+        Ok(())
+    }
+}
