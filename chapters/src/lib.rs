@@ -11,3 +11,20 @@ pub fn exit_on_input_error<T, E: std::fmt::Display>(r: Result<T, E>) -> T {
         std::process::exit(2)
     })
 }
+
+/// Parses the command line; a malformed argument is reported as clap's first line (which names the
+/// flag and what it accepts) and exit code 2. `--help` and `--version` print as usual.
+pub fn parse_args<A: clap::Parser>() -> A {
+    A::try_parse().unwrap_or_else(|e| {
+        use clap::error::ErrorKind;
+        if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+            e.exit();
+        }
+        let text = e.to_string();
+        eprintln!(
+            "{}",
+            text.lines().next().unwrap_or("error: invalid arguments")
+        );
+        std::process::exit(2)
+    })
+}

@@ -59,7 +59,12 @@ impl Summary {
 }
 
 /// Writes a CSV file with a header row and numeric rows.
-pub fn write_csv(dir: &Path, name: &str, header: &[&str], rows: &[Vec<f64>]) -> std::io::Result<PathBuf> {
+pub fn write_csv(
+    dir: &Path,
+    name: &str,
+    header: &[&str],
+    rows: &[Vec<f64>],
+) -> std::io::Result<PathBuf> {
     let path = dir.join(name);
     let mut w = csv::Writer::from_path(&path)?;
     w.write_record(header)?;

@@ -42,11 +42,21 @@ pub struct Chart {
 fn register_fonts() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
-        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            dejavu::sans::regular(),
+        );
     });
 }
 
-const COLOURS: [RGBColor; 5] = [RGBColor(31, 119, 180), RGBColor(214, 39, 40), RGBColor(44, 160, 44), RGBColor(148, 103, 189), RGBColor(255, 127, 14)];
+const COLOURS: [RGBColor; 5] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+];
 
 impl Chart {
     /// Writes `<stem>.png` and `<stem>.svg` into `dir`.
@@ -60,7 +70,12 @@ impl Chart {
     }
 
     fn ranges(&self) -> ((f64, f64), (f64, f64)) {
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+        let (mut x0, mut x1, mut y0, mut y1) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
         for s in &self.series {
             for (k, &(x, y)) in s.points.iter().enumerate() {
                 let e = s.errors.as_ref().map_or(0.0, |e| e[k]);
@@ -77,7 +92,10 @@ impl Chart {
         (pad(x0, x1), pad(y0.min(0.0).max(y0 - (y1 - y0)), y1))
     }
 
-    fn draw<DB: DrawingBackend>(&self, area: DrawingArea<DB, Shift>) -> Result<(), Box<dyn std::error::Error>>
+    fn draw<DB: DrawingBackend>(
+        &self,
+        area: DrawingArea<DB, Shift>,
+    ) -> Result<(), Box<dyn std::error::Error>>
     where
         DB::ErrorType: 'static,
     {
@@ -101,9 +119,14 @@ impl Chart {
             match s.style {
                 Style::Line => {
                     chart
-                        .draw_series(LineSeries::new(s.points.iter().copied(), colour.stroke_width(2)))?
+                        .draw_series(LineSeries::new(
+                            s.points.iter().copied(),
+                            colour.stroke_width(2),
+                        ))?
                         .label(&s.label)
-                        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2)));
+                        .legend(move |(x, y)| {
+                            PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
+                        });
                 }
                 Style::Points => {
                     if let Some(errors) = &s.errors {

@@ -1,23 +1,50 @@
-use engine::*;
+//! Collisions per second of the engine on one core: N disks at area density ρ_A in a periodic box,
+//! relaxed for 20 collisions per disk, then timed over 5·10⁶ collisions.
+//!
+//! `cargo run --release -p engine --example speed -- N RHO` (defaults 10000 0.3). The numbers in the
+//! book's engine chapter come from this command; the `bench` binary (issue 9) will supersede it.
+use engine::{Free, Scene, Simulation, Walls, init};
 use rand::SeedableRng;
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let n: usize = args.get(1).map_or(10_000, |s| s.parse().unwrap());
-    let rho: f64 = args.get(2).map_or(0.3, |s| s.parse().unwrap());
+    let n: usize = args
+        .get(1)
+        .map_or(Ok(10_000), |s| s.parse())
+        .expect("N: a positive integer");
+    let rho: f64 = args
+        .get(2)
+        .map_or(Ok(0.3), |s| s.parse())
+        .expect("RHO: a density below 0.9");
     let l = init::square_box_side(n, rho, 1.0);
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
-    let r = init::positions(n, [l, l], [true, true], 1.0, init::Placement::Triangular, &mut rng).unwrap();
+    let r = init::positions(
+        n,
+        [l, l],
+        [true, true],
+        1.0,
+        init::Placement::Triangular,
+        &mut rng,
+    )
+    .expect("placeable");
     let disks = init::disks_of_one_species(&r, 1.0, 1.0, &mut rng);
-    let mut sim: Simulation = Simulation::new(&Scene::new(l, l, Walls::periodic()), &disks, Free, 1).unwrap();
+    let mut sim: Simulation =
+        Simulation::new(&Scene::new(l, l, Walls::periodic()), &disks, Free, 1).expect("valid");
     sim.run_collisions(20 * n as u64, &mut ());
-    let c0 = sim.counters();
-    let t = std::time::Instant::now();
+    let (c0, e0) = (sim.counters(), sim.kinetic_energy());
+    let start = std::time::Instant::now();
     sim.run_collisions(5_000_000, &mut ());
-    let dt = t.elapsed().as_secs_f64();
+    let seconds = start.elapsed().as_secs_f64();
     let c = sim.counters();
-    println!("n={n} rho={rho} {:.3} Mcoll/s; per coll: crossings {:.2} stale {:.2} walls {}; E={:.12} minratio={:.12} bytes/p={:.0}",
-        (c.collisions - c0.collisions) as f64 / dt / 1e6,
-        (c.crossings - c0.crossings) as f64 / (c.collisions - c0.collisions) as f64,
-        (c.stale - c0.stale) as f64 / (c.collisions - c0.collisions) as f64, c.wall_hits,
-        sim.kinetic_energy() / n as f64, sim.min_contact_ratio(), sim.bytes_per_particle());
+    let per = |x: u64, y: u64| (x - y) as f64 / (c.collisions - c0.collisions) as f64;
+    println!(
+        "N = {n}, rho_A = {rho}: {:.3} M collisions/s; per collision {:.2} crossings, {:.2} stale; \
+         energy drift {:.1e}; closest pair {:.12} sigma; {:.0} bytes/disk",
+        (c.collisions - c0.collisions) as f64 / seconds / 1e6,
+        per(c.crossings, c0.crossings),
+        per(c.stale, c0.stale),
+        (sim.kinetic_energy() - e0).abs() / e0,
+        sim.min_contact_ratio(),
+        sim.bytes_per_particle()
+    );
 }

@@ -51,7 +51,10 @@ impl Cells {
                 return Err(InputError::range(
                     name,
                     l[a],
-                    format!("≥ 3 × interaction range = {} along a periodic axis", 3.0 * range),
+                    format!(
+                        "≥ 3 × interaction range = {} along a periodic axis",
+                        3.0 * range
+                    ),
                 ));
             }
         }
@@ -105,7 +108,11 @@ impl Cells {
     #[inline]
     pub fn bounds(&self, axis: usize, c: usize) -> (f64, f64) {
         let lo = c as f64 * self.d[axis];
-        let hi = if c + 1 == self.m[axis] { self.l[axis] } else { lo + self.d[axis] };
+        let hi = if c + 1 == self.m[axis] {
+            self.l[axis]
+        } else {
+            lo + self.d[axis]
+        };
         (lo, hi)
     }
 
@@ -163,7 +170,10 @@ impl Cells {
             }
             out[a] = k as usize;
         }
-        Some(Neighbour { cell: self.index(out), shift })
+        Some(Neighbour {
+            cell: self.index(out),
+            shift,
+        })
     }
 
     /// Cell reached by leaving `cell` through its side on `axis` (`upper` or lower), and whether that
@@ -172,11 +182,19 @@ impl Cells {
     pub fn across(&self, cell: usize, axis: usize, upper: bool) -> Option<(usize, bool)> {
         let mut c = self.coords(cell);
         let m = self.m[axis];
-        let wraps = if upper { c[axis] + 1 == m } else { c[axis] == 0 };
+        let wraps = if upper {
+            c[axis] + 1 == m
+        } else {
+            c[axis] == 0
+        };
         if wraps && !self.periodic[axis] {
             return None;
         }
-        c[axis] = if upper { (c[axis] + 1) % m } else { (c[axis] + m - 1) % m };
+        c[axis] = if upper {
+            (c[axis] + 1) % m
+        } else {
+            (c[axis] + m - 1) % m
+        };
         Some((self.index(c), wraps))
     }
 }

@@ -26,6 +26,10 @@ pub enum InputError {
 impl InputError {
     /// Shorthand for [`InputError::OutOfRange`].
     pub fn range(name: &'static str, value: impl ToString, allowed: impl Into<String>) -> Self {
-        InputError::OutOfRange { name, value: value.to_string(), allowed: allowed.into() }
+        InputError::OutOfRange {
+            name,
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
     }
 }

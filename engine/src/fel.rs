@@ -54,14 +54,21 @@ impl Event {
             Target::Cross(side) => (CODE_BASE + 4 + side as u32, 0),
             Target::Repredict => (CODE_BASE + 8, 0),
         };
-        Event { time, code, counter }
+        Event {
+            time,
+            code,
+            counter,
+        }
     }
 
     /// What the event is with.
     #[inline]
     pub fn target(&self) -> Target {
         if self.code < CODE_BASE {
-            return Target::Disk { partner: self.code, counter: self.counter };
+            return Target::Disk {
+                partner: self.code,
+                counter: self.counter,
+            };
         }
         match self.code - CODE_BASE {
             k @ 0..4 => Target::Wall(Side::ALL[k as usize]),
@@ -98,7 +105,10 @@ impl EventLists {
 
     /// Empty lists for `n` disks with `capacity` (1 … 255) slots each.
     pub fn new(n: usize, capacity: usize) -> Self {
-        assert!((1..=255).contains(&capacity), "list capacity must be 1 … 255");
+        assert!(
+            (1..=255).contains(&capacity),
+            "list capacity must be 1 … 255"
+        );
         let placeholder = Event::new(f64::INFINITY, Target::Repredict);
         EventLists {
             capacity,
@@ -145,7 +155,9 @@ impl EventLists {
             return true;
         }
         let list = &mut self.slots[start..start + len];
-        let latest = (0..len).max_by(|&a, &b| list[a].time.total_cmp(&list[b].time)).unwrap_or(0);
+        let latest = (0..len)
+            .max_by(|&a, &b| list[a].time.total_cmp(&list[b].time))
+            .unwrap_or(0);
         if e.time >= list[latest].time {
             self.horizon[i] = self.horizon[i].min(e.time);
         } else {
@@ -172,7 +184,9 @@ impl EventLists {
     #[inline]
     pub fn pop_min(&mut self, i: usize) -> Option<Event> {
         let len = self.len[i] as usize;
-        if self.horizon[i] < f64::INFINITY && (len == 0 || self.horizon[i] <= self.min_time_listed(i)) {
+        if self.horizon[i] < f64::INFINITY
+            && (len == 0 || self.horizon[i] <= self.min_time_listed(i))
+        {
             let t = std::mem::replace(&mut self.horizon[i], f64::INFINITY);
             return Some(Event::new(t, Target::Repredict));
         }
@@ -250,7 +264,10 @@ pub struct Cbt {
 
 impl EventQueue for Cbt {
     fn with_leaves(n: usize) -> Self {
-        assert!(n >= 1 && n < u32::MAX as usize, "a CBT needs between 1 and 2³² − 1 leaves");
+        assert!(
+            n >= 1 && n < u32::MAX as usize,
+            "a CBT needs between 1 and 2³² − 1 leaves"
+        );
         let mut nodes = vec![(f64::INFINITY, 0u32); 2 * n];
         for leaf in 0..n {
             nodes[n + leaf].1 = leaf as u32;
@@ -290,7 +307,11 @@ impl EventQueue for Cbt {
 /// The earlier of two (time, leaf) entries; on equal times the lower leaf wins, so every queue agrees.
 #[inline]
 fn winner(a: (f64, u32), b: (f64, u32)) -> (f64, u32) {
-    if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a }
+    if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) {
+        b
+    } else {
+        a
+    }
 }
 
 /// The reference queue: a plain array scanned in full at every peek. O(N), obviously right.
@@ -301,7 +322,9 @@ pub struct LinearScan {
 
 impl EventQueue for LinearScan {
     fn with_leaves(n: usize) -> Self {
-        LinearScan { times: vec![f64::INFINITY; n] }
+        LinearScan {
+            times: vec![f64::INFINITY; n],
+        }
     }
 
     fn set(&mut self, leaf: usize, time: f64) {

@@ -35,7 +35,11 @@ pub fn check_density(density: f64) -> Result<(), InputError> {
     if density > 0.0 && density < CLOSE_PACKING {
         Ok(())
     } else {
-        Err(InputError::range("density", density, format!("0 < ρ_A < {CLOSE_PACKING:.4} (close packing)")))
+        Err(InputError::range(
+            "density",
+            density,
+            format!("0 < ρ_A < {CLOSE_PACKING:.4} (close packing)"),
+        ))
     }
 }
 
@@ -46,6 +50,40 @@ pub fn check_temperature(t: f64) -> Result<(), InputError> {
     } else {
         Err(InputError::range("temperature", t, "T > 0 (finite)"))
     }
+}
+
+/// Checks that `n` disks of diameter `sigma` at area `density` fit on a triangular lattice in a
+/// square periodic-or-walled box, without placing them.
+pub fn check_lattice(
+    n: usize,
+    density: f64,
+    periodic: [bool; 2],
+    sigma: f64,
+) -> Result<(), InputError> {
+    check_density(density)?;
+    let l = square_box_side(n, density, sigma);
+    lattice_spacing_check(n, [l, l], periodic, sigma, true)
+}
+
+fn lattice_spacing_check(
+    n: usize,
+    l: [f64; 2],
+    periodic: [bool; 2],
+    sigma: f64,
+    tri: bool,
+) -> Result<(), InputError> {
+    let (_, _, spacing) = best_lattice(n, l, periodic, sigma, tri);
+    if spacing >= sigma * (1.0 + 1e-12) {
+        return Ok(());
+    }
+    // The density the same lattice would reach with spacing σ, to tell the user the limit.
+    let rho = std::f64::consts::PI * n as f64 * sigma * sigma / (4.0 * l[0] * l[1]);
+    let limit = rho * (spacing / sigma).powi(2);
+    Err(InputError::range(
+        "density",
+        format!("{rho:.4}"),
+        format!("≤ {limit:.4} for {n} disks on a lattice in this box"),
+    ))
 }
 
 /// Positions of `n` disks of diameter `sigma` in an `l[0] × l[1]` box; `periodic[a]` says whether axis
@@ -65,17 +103,8 @@ pub fn positions<R: Rng>(
         Placement::Random => random_positions(n, l, periodic, sigma, rng),
         Placement::Triangular | Placement::Square => {
             let tri = placement == Placement::Triangular;
-            let (cols, rows, spacing) = best_lattice(n, l, periodic, sigma, tri);
-            if spacing < sigma * (1.0 + 1e-12) {
-                // The density the same lattice would reach with spacing σ, to tell the user the limit.
-                let area = l[0] * l[1];
-                let limit = std::f64::consts::PI * n as f64 * sigma * sigma / (4.0 * area) * (spacing / sigma).powi(2);
-                return Err(InputError::range(
-                    "density",
-                    format!("{:.4}", std::f64::consts::PI * n as f64 * sigma * sigma / (4.0 * area)),
-                    format!("≤ {limit:.4} for {n} disks on a lattice in this box"),
-                ));
-            }
+            lattice_spacing_check(n, l, periodic, sigma, tri)?;
+            let (cols, rows, _) = best_lattice(n, l, periodic, sigma, tri);
             let sites = lattice_sites(cols, rows, l, periodic, sigma, tri);
             // Leave the vacancies at random places, then restore row order: disks near in space are then
             // near in memory, which the event loop's cache traffic rewards.
@@ -101,7 +130,13 @@ fn spacing(k: usize, l: f64, periodic: bool, sigma: f64, stagger: bool) -> f64 {
 }
 
 /// The lattice with the largest nearest-neighbour distance: (columns, rows, that distance).
-fn best_lattice(n: usize, l: [f64; 2], periodic: [bool; 2], sigma: f64, tri: bool) -> (usize, usize, f64) {
+fn best_lattice(
+    n: usize,
+    l: [f64; 2],
+    periodic: [bool; 2],
+    sigma: f64,
+    tri: bool,
+) -> (usize, usize, f64) {
     let mut best = (1, n, 0.0);
     for cols in 1..=n {
         let rows = n.div_ceil(cols);
@@ -126,7 +161,14 @@ fn best_lattice(n: usize, l: [f64; 2], periodic: [bool; 2], sigma: f64, tri: boo
     best
 }
 
-fn lattice_sites(cols: usize, rows: usize, l: [f64; 2], periodic: [bool; 2], sigma: f64, tri: bool) -> Vec<Vec2> {
+fn lattice_sites(
+    cols: usize,
+    rows: usize,
+    l: [f64; 2],
+    periodic: [bool; 2],
+    sigma: f64,
+    tri: bool,
+) -> Vec<Vec2> {
     let stagger = tri && rows > 1;
     let ax = spacing(cols, l[0], periodic[0], sigma, stagger);
     let ay = spacing(rows, l[1], periodic[1], sigma, false);
@@ -136,8 +178,16 @@ fn lattice_sites(cols: usize, rows: usize, l: [f64; 2], periodic: [bool; 2], sig
     for row in 0..rows {
         let shift = if stagger && row % 2 == 1 { 0.5 } else { 0.0 };
         for col in 0..cols {
-            let x = if ax.is_finite() { origin(0, ax) + (col as f64 + shift) * ax } else { centre(0) };
-            let y = if ay.is_finite() { origin(1, ay) + row as f64 * ay } else { centre(1) };
+            let x = if ax.is_finite() {
+                origin(0, ax) + (col as f64 + shift) * ax
+            } else {
+                centre(0)
+            };
+            let y = if ay.is_finite() {
+                origin(1, ay) + row as f64 * ay
+            } else {
+                centre(1)
+            };
             sites.push(Vec2::new(x, y));
         }
     }
@@ -152,11 +202,20 @@ fn random_positions<R: Rng>(
     rng: &mut R,
 ) -> Result<Vec<Vec2>, InputError> {
     // A grid of side ≥ σ: a new disk can only overlap disks in its own or the 8 neighbouring squares.
-    let m = [(l[0] / sigma).floor().max(1.0) as usize, (l[1] / sigma).floor().max(1.0) as usize];
+    let m = [
+        (l[0] / sigma).floor().max(1.0) as usize,
+        (l[1] / sigma).floor().max(1.0) as usize,
+    ];
     let d = [l[0] / m[0] as f64, l[1] / m[1] as f64];
     let mut grid: Vec<Vec<usize>> = vec![Vec::new(); m[0] * m[1]];
     let mut out: Vec<Vec2> = Vec::with_capacity(n);
-    let range = |a: usize| if periodic[a] { (0.0, l[a]) } else { (0.5 * sigma, l[a] - 0.5 * sigma) };
+    let range = |a: usize| {
+        if periodic[a] {
+            (0.0, l[a])
+        } else {
+            (0.5 * sigma, l[a] - 0.5 * sigma)
+        }
+    };
     let attempts_max = 1000 * n as u64 + 10_000;
     let mut attempts = 0u64;
     while out.len() < n {
@@ -172,18 +231,36 @@ fn random_positions<R: Rng>(
         let (x0, x1) = range(0);
         let (y0, y1) = range(1);
         if x1 < x0 || y1 < y0 {
-            return Err(InputError::range("box", format!("{} × {}", l[0], l[1]), "larger than one disk"));
+            return Err(InputError::range(
+                "box",
+                format!("{} × {}", l[0], l[1]),
+                "larger than one disk",
+            ));
         }
-        let r = Vec2::new(x0 + (x1 - x0) * rng.random::<f64>(), y0 + (y1 - y0) * rng.random::<f64>());
-        let c = [((r.x / d[0]) as usize).min(m[0] - 1), ((r.y / d[1]) as usize).min(m[1] - 1)];
+        let r = Vec2::new(
+            x0 + (x1 - x0) * rng.random::<f64>(),
+            y0 + (y1 - y0) * rng.random::<f64>(),
+        );
+        let c = [
+            ((r.x / d[0]) as usize).min(m[0] - 1),
+            ((r.y / d[1]) as usize).min(m[1] - 1),
+        ];
         let mut free = true;
         'search: for oy in -1isize..=1 {
             for ox in -1isize..=1 {
                 let (cx, cy) = (c[0] as isize + ox, c[1] as isize + oy);
                 let wrap = |k: isize, a: usize| {
-                    if periodic[a] { Some(k.rem_euclid(m[a] as isize) as usize) } else if k < 0 || k >= m[a] as isize { None } else { Some(k as usize) }
+                    if periodic[a] {
+                        Some(k.rem_euclid(m[a] as isize) as usize)
+                    } else if k < 0 || k >= m[a] as isize {
+                        None
+                    } else {
+                        Some(k as usize)
+                    }
                 };
-                let (Some(cx), Some(cy)) = (wrap(cx, 0), wrap(cy, 1)) else { continue };
+                let (Some(cx), Some(cy)) = (wrap(cx, 0), wrap(cy, 1)) else {
+                    continue;
+                };
                 for &k in &grid[cx + m[0] * cy] {
                     let mut dr = r - out[k];
                     for a in 0..2 {
@@ -220,13 +297,20 @@ pub fn maxwellian<R: Rng>(masses: &[f64], t: f64, rng: &mut R) -> Vec<Vec2> {
         .collect();
     if masses.len() >= 2 {
         let total: f64 = masses.iter().sum();
-        let p = masses.iter().zip(&v).fold(Vec2::ZERO, |acc, (&m, &vi)| acc + m * vi);
+        let p = masses
+            .iter()
+            .zip(&v)
+            .fold(Vec2::ZERO, |acc, (&m, &vi)| acc + m * vi);
         let vcm = (1.0 / total) * p;
         for vi in &mut v {
             *vi -= vcm;
         }
     }
-    let k: f64 = masses.iter().zip(&v).map(|(&m, vi)| 0.5 * m * vi.norm2()).sum();
+    let k: f64 = masses
+        .iter()
+        .zip(&v)
+        .map(|(&m, vi)| 0.5 * m * vi.norm2())
+        .sum();
     if k > 0.0 {
         let scale = (masses.len() as f64 * t / k).sqrt();
         for vi in &mut v {
@@ -237,7 +321,16 @@ pub fn maxwellian<R: Rng>(masses: &[f64], t: f64, rng: &mut R) -> Vec<Vec2> {
 }
 
 /// Disks of one species (index 0) at the given positions with Maxwellian velocities at `t`.
-pub fn disks_of_one_species<R: Rng>(positions: &[Vec2], mass: f64, t: f64, rng: &mut R) -> Vec<Disk> {
+pub fn disks_of_one_species<R: Rng>(
+    positions: &[Vec2],
+    mass: f64,
+    t: f64,
+    rng: &mut R,
+) -> Vec<Disk> {
     let v = maxwellian(&vec![mass; positions.len()], t, rng);
-    positions.iter().zip(v).map(|(&r, v)| Disk { r, v, species: 0 }).collect()
+    positions
+        .iter()
+        .zip(v)
+        .map(|(&r, v)| Disk { r, v, species: 0 })
+        .collect()
 }

@@ -42,7 +42,11 @@ pub struct SpeedHistogram {
 impl SpeedHistogram {
     /// `n` bins of width `width` from speed 0.
     pub fn new(n: usize, width: f64) -> Self {
-        SpeedHistogram { width, bins: vec![0.0; n], overflow: 0.0 }
+        SpeedHistogram {
+            width,
+            bins: vec![0.0; n],
+            overflow: 0.0,
+        }
     }
 
     /// Total particle-time recorded.

@@ -17,7 +17,10 @@ pub struct Species {
 
 impl Species {
     /// The unit disk: m = 1, σ = 1.
-    pub const UNIT: Species = Species { mass: 1.0, sigma: 1.0 };
+    pub const UNIT: Species = Species {
+        mass: 1.0,
+        sigma: 1.0,
+    };
 }
 
 /// One disk, as the event loop sees it. Kept small and contiguous: the loop touches little else.

@@ -97,5 +97,9 @@ pub fn rise_time(d: f64, v: f64, g: f64) -> Option<f64> {
 pub fn fall_time(d: f64, v: f64, g: f64) -> f64 {
     let d = d.max(0.0);
     let s = (v * v + 2.0 * g * d).sqrt();
-    if v > 0.0 { (v + s) / g } else { 2.0 * d / (s - v) }
+    if v > 0.0 {
+        (v + s) / g
+    } else {
+        2.0 * d / (s - v)
+    }
 }

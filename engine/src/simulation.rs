@@ -45,7 +45,13 @@ pub struct Scene {
 impl Scene {
     /// An `lx × ly` box of unit disks with the given walls and no timers.
     pub fn new(lx: f64, ly: f64, walls: Walls) -> Self {
-        Scene { lx, ly, walls, species: vec![Species::UNIT], timers: 0 }
+        Scene {
+            lx,
+            ly,
+            walls,
+            species: vec![Species::UNIT],
+            timers: 0,
+        }
     }
 }
 
@@ -143,7 +149,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         }
         if g > 0.0 && scene.walls.periodic_axis(1) {
             return Err(InputError::Contradiction(
-                "walls: gravity along y needs a floor and a ceiling, not periodic bottom/top".into(),
+                "walls: gravity along y needs a floor and a ceiling, not periodic bottom/top"
+                    .into(),
             ));
         }
         if scene.species.is_empty() {
@@ -175,7 +182,11 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 InputError::range("species", d.species, format!("an index below {ns}"))
             })?;
             if !(d.v.x.is_finite() && d.v.y.is_finite()) {
-                return Err(InputError::range("velocity", format!("{:?} (disk {i})", d.v), "finite"));
+                return Err(InputError::range(
+                    "velocity",
+                    format!("{:?} (disk {i})", d.v),
+                    "finite",
+                ));
             }
             let mut r = d.r;
             for a in 0..2 {
@@ -244,6 +255,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.step_observed(&mut ())
     }
 
+    // ANCHOR: step
     /// Executes the next event (Fig. 2, steps 1–5), reporting what happened to `obs`.
     pub fn step_observed<O: Observer>(&mut self, obs: &mut O) -> Outcome {
         if self.events_since_rebase > REBASE_EVENTS_PER_DISK * self.particles.len() as u64 {
@@ -266,7 +278,10 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 return Outcome::Timer(k);
             }
             let i = leaf;
-            let event = self.lists.pop_min(i).expect("a leaf with a finite time has an event");
+            let event = self
+                .lists
+                .pop_min(i)
+                .expect("a leaf with a finite time has an event");
             // 2–5 for the kind of event at hand
             return match event.target() {
                 Target::Disk { partner, counter } => {
@@ -298,6 +313,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         }
     }
 
+    // ANCHOR_END: step
+
     /// Runs until `collisions` more disk–disk collisions have happened (or nothing can happen).
     pub fn run_collisions<O: Observer>(&mut self, collisions: u64, obs: &mut O) {
         let target = self.counters.collisions + collisions;
@@ -308,6 +325,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         }
     }
 
+    // ANCHOR: collide
     /// Elastic collision of `i` and `j`: the impulse along the line of centres that conserves momentum
     /// and kinetic energy, dp = −2μ (v·r) r / r² on `i`.
     fn collide<O: Observer>(&mut self, i: usize, j: usize, obs: &mut O) {
@@ -334,6 +352,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.queue.set(i, self.lists.min_time(i));
         self.queue.set(j, self.lists.min_time(j));
     }
+
+    // ANCHOR_END: collide
 
     /// Disk `i` reaches the wall on `side`: the wall's rule gives its new velocity.
     fn hit_wall<O: Observer>(&mut self, i: usize, side: Side, obs: &mut O) {
@@ -365,7 +385,10 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.advance(i, obs);
         let (axis, upper) = (side.axis(), side.is_upper());
         let old = self.particles[i].cell as usize;
-        let (new, wraps) = self.cells.across(old, axis, upper).expect("a crossing has a cell beyond");
+        let (new, wraps) = self
+            .cells
+            .across(old, axis, upper)
+            .expect("a crossing has a cell beyond");
         if wraps {
             let shift = if upper { -self.l[axis] } else { self.l[axis] };
             *self.particles[i].r.get_mut(axis) += shift;
@@ -377,7 +400,11 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let c = self.cells.coords(new);
         let ahead = if upper { 1 } else { -1 };
         for side_step in -1..=1 {
-            let (dx, dy) = if axis == 0 { (ahead, side_step) } else { (side_step, ahead) };
+            let (dx, dy) = if axis == 0 {
+                (ahead, side_step)
+            } else {
+                (side_step, ahead)
+            };
             if let Some(nb) = self.cells.offset(c, dx, dy) {
                 self.predict_with_cell(i, nb.cell, nb.shift, None);
             }
@@ -430,7 +457,10 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             let (rk, vk) = flight.advance(pk.r, pk.v, now - pk.t);
             let sigma = contact[row + pk.species as usize];
             if let Some(dt) = pair_time(pi.r - (rk + shift), pi.v - vk, sigma) {
-                let target = Target::Disk { partner: k as u32, counter: pk.counter };
+                let target = Target::Disk {
+                    partner: k as u32,
+                    counter: pk.counter,
+                };
                 if !lists.push(i, Event::new(now + dt, target)) {
                     *overflows += 1;
                 }
@@ -444,11 +474,11 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let p = self.particles[i];
         let c = self.cells.coords(p.cell as usize);
         let mut best: Option<(f64, Side, bool)> = None;
-        for axis in 0..2 {
-            let (mut lo, mut hi) = self.cells.bounds(axis, c[axis]);
+        for (axis, &ca) in c.iter().enumerate() {
+            let (mut lo, mut hi) = self.cells.bounds(axis, ca);
             let walled = !self.walls.periodic_axis(axis);
-            let at_lo = walled && c[axis] == 0;
-            let at_hi = walled && c[axis] + 1 == self.cells.m[axis];
+            let at_lo = walled && ca == 0;
+            let at_hi = walled && ca + 1 == self.cells.m[axis];
             if at_lo {
                 lo = self.wall_level(i, Side::of(axis, false));
             }
@@ -467,7 +497,11 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             }
         }
         if let Some((dt, side, wall)) = best {
-            let target = if wall { Target::Wall(side) } else { Target::Cross(side) };
+            let target = if wall {
+                Target::Wall(side)
+            } else {
+                Target::Cross(side)
+            };
             if !self.lists.push(i, Event::new(self.now + dt, target)) {
                 self.counters.overflows += 1;
             }
@@ -478,7 +512,11 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     #[inline]
     fn wall_level(&self, i: usize, side: Side) -> f64 {
         let half = 0.5 * self.species[self.particles[i].species as usize].sigma;
-        if side.is_upper() { self.l[side.axis()] - half } else { half }
+        if side.is_upper() {
+            self.l[side.axis()] - half
+        } else {
+            half
+        }
     }
 
     #[inline]
@@ -610,18 +648,24 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
 
     /// Total kinetic energy at the present.
     pub fn kinetic_energy(&self) -> f64 {
-        (0..self.len()).map(|i| 0.5 * self.species_of(i).mass * self.state(i).1.norm2()).sum()
+        (0..self.len())
+            .map(|i| 0.5 * self.species_of(i).mass * self.state(i).1.norm2())
+            .sum()
     }
 
     /// Potential energy in the gravity field, Σ m g y, at the present.
     pub fn potential_energy(&self) -> f64 {
         let g = self.flight.g();
-        (0..self.len()).map(|i| self.species_of(i).mass * g * self.state(i).0.y).sum()
+        (0..self.len())
+            .map(|i| self.species_of(i).mass * g * self.state(i).0.y)
+            .sum()
     }
 
     /// Total momentum at the present.
     pub fn momentum(&self) -> Vec2 {
-        (0..self.len()).fold(Vec2::ZERO, |acc, i| acc + self.species_of(i).mass * self.state(i).1)
+        (0..self.len()).fold(Vec2::ZERO, |acc, i| {
+            acc + self.species_of(i).mass * self.state(i).1
+        })
     }
 
     /// Kinetic temperature 2K/(d N) (notes eq 26, d = 2, k_B = 1).
@@ -639,7 +683,9 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             let c = self.cells.coords(self.particles[i].cell as usize);
             for dy in -1..=1 {
                 for dx in -1..=1 {
-                    let Some(nb) = self.cells.offset(c, dx, dy) else { continue };
+                    let Some(nb) = self.cells.offset(c, dx, dy) else {
+                        continue;
+                    };
                     self.cells.for_each_in(nb.cell, |k| {
                         if k > i {
                             let (rk, _) = self.state(k);
@@ -659,7 +705,9 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             .events(i)
             .iter()
             .filter(|e| match e.target() {
-                Target::Disk { partner, counter } => self.particles[partner as usize].counter == counter,
+                Target::Disk { partner, counter } => {
+                    self.particles[partner as usize].counter == counter
+                }
                 _ => true,
             })
             .min_by(|a, b| a.time.total_cmp(&b.time))

@@ -105,7 +105,10 @@ impl Wall {
                 *out.get_mut(n) = inward * flux_weighted_speed(temperature / m, rng);
                 *out.get_mut(t) = gaussian(temperature / m, rng);
             }
-            Wall::MovingThermal { temperature, velocity } => {
+            Wall::MovingThermal {
+                temperature,
+                velocity,
+            } => {
                 *out.get_mut(n) = inward * flux_weighted_speed(temperature / m, rng);
                 *out.get_mut(t) = velocity + gaussian(temperature / m, rng);
             }
@@ -162,7 +165,11 @@ impl Walls {
         for axis in 0..2 {
             let (lo, hi) = (self.0[2 * axis], self.0[2 * axis + 1]);
             if (lo == Wall::Periodic) != (hi == Wall::Periodic) {
-                let pair = if axis == 0 { "left/right" } else { "bottom/top" };
+                let pair = if axis == 0 {
+                    "left/right"
+                } else {
+                    "bottom/top"
+                };
                 return Err(InputError::Contradiction(format!(
                     "walls: a periodic side needs a periodic opposite side ({pair} are {lo:?} and {hi:?})"
                 )));
@@ -177,7 +184,11 @@ impl Walls {
             if let Wall::MovingThermal { velocity, .. } = wall
                 && !velocity.is_finite()
             {
-                return Err(InputError::range("wall velocity", velocity, "a finite number"));
+                return Err(InputError::range(
+                    "wall velocity",
+                    velocity,
+                    "a finite number",
+                ));
             }
         }
         Ok(())

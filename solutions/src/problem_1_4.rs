@@ -38,7 +38,16 @@ pub struct HardDisks {
 impl HardDisks {
     /// A system at time 0.
     pub fn new(r: Vec<[f64; 2]>, v: Vec<[f64; 2]>, l: f64, sigma: f64, periodic: bool) -> Self {
-        HardDisks { r, v, l, sigma, periodic, t: 0.0, collisions: 0, virial: 0.0 }
+        HardDisks {
+            r,
+            v,
+            l,
+            sigma,
+            periodic,
+            t: 0.0,
+            collisions: 0,
+            virial: 0.0,
+        }
     }
 
     fn images(&self) -> Vec<[f64; 2]> {

@@ -13,17 +13,31 @@ pub fn rng(seed: u64) -> Xoshiro256PlusPlus {
 
 /// Unit disks at area density `rho` in a square box, on a lattice (or at random when `random`), with
 /// Maxwellian velocities at T = 1.
-pub fn square_box_disks(n: usize, rho: f64, periodic: bool, random: bool, seed: u64) -> (f64, Vec<Disk>) {
+pub fn square_box_disks(
+    n: usize,
+    rho: f64,
+    periodic: bool,
+    random: bool,
+    seed: u64,
+) -> (f64, Vec<Disk>) {
     let l = init::square_box_side(n, rho, 1.0);
     let mut g = rng(seed);
-    let placement = if random { init::Placement::Random } else { init::Placement::Triangular };
+    let placement = if random {
+        init::Placement::Random
+    } else {
+        init::Placement::Triangular
+    };
     let r = init::positions(n, [l, l], [periodic; 2], 1.0, placement, &mut g).expect("placeable");
     (l, init::disks_of_one_species(&r, 1.0, 1.0, &mut g))
 }
 
 /// The engine on that state (CBT queue, free flight).
 pub fn engine_for(l: f64, disks: &[Disk], periodic: bool) -> Simulation {
-    let walls = if periodic { Walls::periodic() } else { Walls::specular() };
+    let walls = if periodic {
+        Walls::periodic()
+    } else {
+        Walls::specular()
+    };
     Simulation::new(&Scene::new(l, l, walls), disks, Free, 7).expect("valid scene")
 }
 

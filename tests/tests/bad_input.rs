@@ -19,16 +19,31 @@ fn density_above_close_packing_is_refused() {
 fn density_the_lattice_cannot_hold_in_this_box_is_refused() {
     // 0.90 is below close packing but a square box of 100 disks cannot hold it
     let l = init::square_box_side(100, 0.90, 1.0);
-    let e = init::positions(100, [l, l], [true, true], 1.0, init::Placement::Triangular, &mut cross_tests::rng(1));
+    let e = init::positions(
+        100,
+        [l, l],
+        [true, true],
+        1.0,
+        init::Placement::Triangular,
+        &mut cross_tests::rng(1),
+    );
     assert!(message(e.unwrap_err()).contains("density"));
     let l = init::square_box_side(100, 0.6, 1.0);
-    let e = init::positions(100, [l, l], [true, true], 1.0, init::Placement::Random, &mut cross_tests::rng(1));
+    let e = init::positions(
+        100,
+        [l, l],
+        [true, true],
+        1.0,
+        init::Placement::Random,
+        &mut cross_tests::rng(1),
+    );
     assert!(message(e.unwrap_err()).contains("random placement"));
 }
 
 #[test]
 fn zero_disks_is_refused() {
-    let e = Simulation::<Free>::new(&Scene::new(10.0, 10.0, Walls::periodic()), &[], Free, 1).unwrap_err();
+    let e = Simulation::<Free>::new(&Scene::new(10.0, 10.0, Walls::periodic()), &[], Free, 1)
+        .unwrap_err();
     assert!(message(e).starts_with("n = 0"));
 }
 
@@ -36,7 +51,12 @@ fn zero_disks_is_refused() {
 fn non_positive_temperature_is_refused() {
     assert!(message(init::check_temperature(0.0).unwrap_err()).contains("temperature"));
     assert!(init::check_temperature(-1.0).is_err());
-    let walls = Walls::new(Wall::Periodic, Wall::Periodic, Wall::ThermalSlip { temperature: -1.0 }, Wall::Specular);
+    let walls = Walls::new(
+        Wall::Periodic,
+        Wall::Periodic,
+        Wall::ThermalSlip { temperature: -1.0 },
+        Wall::Specular,
+    );
     let (l, disks) = square_box_disks(20, 0.1, false, true, 1);
     let e = Simulation::<Free>::new(&Scene::new(l, l, walls), &disks, Free, 1).unwrap_err();
     assert!(message(e).contains("wall temperature"));
@@ -44,7 +64,12 @@ fn non_positive_temperature_is_refused() {
 
 #[test]
 fn one_periodic_side_is_refused() {
-    let walls = Walls::new(Wall::Periodic, Wall::Specular, Wall::Specular, Wall::Specular);
+    let walls = Walls::new(
+        Wall::Periodic,
+        Wall::Specular,
+        Wall::Specular,
+        Wall::Specular,
+    );
     let (l, disks) = square_box_disks(20, 0.1, false, true, 1);
     let e = Simulation::<Free>::new(&Scene::new(l, l, walls), &disks, Free, 1).unwrap_err();
     assert!(message(e).contains("periodic"));
@@ -53,18 +78,34 @@ fn one_periodic_side_is_refused() {
 #[test]
 fn gravity_with_periodic_floor_is_refused() {
     let (l, disks) = square_box_disks(20, 0.1, true, true, 1);
-    let e = Simulation::<Gravity>::new(&Scene::new(l, l, Walls::periodic()), &disks, Gravity { g: 1.0 }, 1).unwrap_err();
+    let e = Simulation::<Gravity>::new(
+        &Scene::new(l, l, Walls::periodic()),
+        &disks,
+        Gravity { g: 1.0 },
+        1,
+    )
+    .unwrap_err();
     assert!(message(e).contains("gravity"));
 }
 
 #[test]
 fn overlapping_or_misplaced_disks_are_refused() {
     let scene = Scene::new(10.0, 10.0, Walls::specular());
-    let d = |x: f64, y: f64| Disk { r: Vec2::new(x, y), v: Vec2::new(1.0, 0.0), species: 0 };
+    let d = |x: f64, y: f64| Disk {
+        r: Vec2::new(x, y),
+        v: Vec2::new(1.0, 0.0),
+        species: 0,
+    };
     let e = Simulation::<Free>::new(&scene, &[d(5.0, 5.0), d(5.5, 5.0)], Free, 1).unwrap_err();
     assert!(message(e).contains("overlapping"));
     let e = Simulation::<Free>::new(&scene, &[d(0.2, 5.0)], Free, 1).unwrap_err();
     assert!(message(e).contains("position"));
-    let e = Simulation::<Free>::new(&Scene::new(2.0, 2.0, Walls::periodic()), &[d(1.0, 1.0)], Free, 1).unwrap_err();
+    let e = Simulation::<Free>::new(
+        &Scene::new(2.0, 2.0, Walls::periodic()),
+        &[d(1.0, 1.0)],
+        Free,
+        1,
+    )
+    .unwrap_err();
     assert!(message(e).contains("box width"));
 }

@@ -20,10 +20,23 @@ fn kinetic_plus_potential_energy_conserved_under_gravity() {
     let n = 400;
     let (lx, ly) = (30.0, 40.0);
     let mut g = rng(2);
-    let r = init::positions(n, [lx, ly], [false, false], 1.0, init::Placement::Triangular, &mut g).unwrap();
+    let r = init::positions(
+        n,
+        [lx, ly],
+        [false, false],
+        1.0,
+        init::Placement::Triangular,
+        &mut g,
+    )
+    .unwrap();
     let disks = init::disks_of_one_species(&r, 1.0, 1.0, &mut g);
-    let mut sim = Simulation::<Gravity>::new(&Scene::new(lx, ly, Walls::specular()), &disks, Gravity { g: 0.5 }, 3)
-        .expect("valid scene");
+    let mut sim = Simulation::<Gravity>::new(
+        &Scene::new(lx, ly, Walls::specular()),
+        &disks,
+        Gravity { g: 0.5 },
+        3,
+    )
+    .expect("valid scene");
     let e = |s: &Simulation<Gravity>| s.kinetic_energy() + s.potential_energy();
     let e0 = e(&sim);
     sim.run_collisions(1_000_000, &mut ());
@@ -47,7 +60,8 @@ fn cbt_and_linear_scan_queues_give_bit_identical_runs() {
     let (l, disks) = square_box_disks(200, 0.4, true, false, 6);
     let scene = Scene::new(l, l, Walls::periodic());
     let mut a: Simulation = Simulation::new(&scene, &disks, engine::Free, 1).unwrap();
-    let mut b: Simulation<engine::Free, engine::LinearScan> = Simulation::new(&scene, &disks, engine::Free, 1).unwrap();
+    let mut b: Simulation<engine::Free, engine::LinearScan> =
+        Simulation::new(&scene, &disks, engine::Free, 1).unwrap();
     for _ in 0..50_000 {
         assert_eq!(a.step(), b.step());
     }

@@ -34,7 +34,10 @@ fn next_event_is_the_one_the_full_scan_finds_on_random_states() {
         let (te, pe, we) = engine_next(&mut sim);
         let (ts, ps, ws) = solution_next(&mut sol);
         assert_eq!((pe, we), (ps, ws), "seed {seed}: different next event");
-        assert!((te - ts).abs() < 1e-12 * ts.max(1.0), "seed {seed}: times {te} vs {ts}");
+        assert!(
+            (te - ts).abs() < 1e-12 * ts.max(1.0),
+            "seed {seed}: times {te} vs {ts}"
+        );
     }
 }
 
@@ -46,7 +49,11 @@ fn same_sequence(periodic: bool, events: usize) {
     for k in 0..events {
         let (te, pe, we) = engine_next(&mut sim);
         let (ts, ps, ws) = solution_next(&mut sol);
-        assert_eq!((pe, we), (ps, ws), "event {k}: engine {pe:?} {we:?}, solution {ps:?} {ws:?}");
+        assert_eq!(
+            (pe, we),
+            (ps, ws),
+            "event {k}: engine {pe:?} {we:?}, solution {ps:?} {ws:?}"
+        );
         assert!((te - ts).abs() < 1e-9, "event {k}: times {te} vs {ts}");
     }
 }
@@ -63,7 +70,11 @@ fn same_event_sequence_as_the_solution_in_a_periodic_box() {
 }
 
 /// Z = pA/(NT) per block of `per_block` collisions, and ν = 2 collisions/(N τ) per block.
-fn blocks<F: FnMut() -> (u64, f64, f64)>(mut run_block: F, blocks: usize, n: f64) -> (Vec<f64>, Vec<f64>) {
+fn blocks<F: FnMut() -> (u64, f64, f64)>(
+    mut run_block: F,
+    blocks: usize,
+    n: f64,
+) -> (Vec<f64>, Vec<f64>) {
     let (mut z, mut nu) = (Vec::new(), Vec::new());
     for _ in 0..blocks {
         let (collisions, virial, tau) = run_block();
@@ -83,7 +94,11 @@ fn same_pressure_and_collision_rate_as_the_solution_after_trajectories_part() {
         || {
             let (c0, v0, t0) = (sim.counters().collisions, sim.virial(), sim.time());
             sim.run_collisions(per_block, &mut ());
-            (sim.counters().collisions - c0, sim.virial() - v0, sim.time() - t0)
+            (
+                sim.counters().collisions - c0,
+                sim.virial() - v0,
+                sim.time() - t0,
+            )
         },
         count,
         n as f64,
@@ -103,7 +118,10 @@ fn same_pressure_and_collision_rate_as_the_solution_after_trajectories_part() {
         let (me, se) = mean_stderr(e);
         let (ms, ss) = mean_stderr(s);
         let err = (se.unwrap().powi(2) + ss.unwrap().powi(2)).sqrt();
-        assert!((me - ms).abs() < 4.0 * err, "{name}: engine {me} ± {se:?}, solution {ms} ± {ss:?}");
+        assert!(
+            (me - ms).abs() < 4.0 * err,
+            "{name}: engine {me} ± {se:?}, solution {ms} ± {ss:?}"
+        );
     }
 }
 
@@ -116,9 +134,19 @@ fn wall_hits_in_the_specular_box_are_seen_on_the_right_sides() {
     for side in Side::ALL {
         let t = tally[side as usize];
         assert!(t.hits > 0, "{side:?} never hit");
-        assert!(t.energy.abs() < 1e-9, "a specular wall exchanged energy {}", t.energy);
+        assert!(
+            t.energy.abs() < 1e-9,
+            "a specular wall exchanged energy {}",
+            t.energy
+        );
         let normal = t.momentum.get(side.axis());
-        assert!(if side.is_upper() { normal < 0.0 } else { normal > 0.0 }, "{side:?} pushed outwards");
+        assert!(
+            if side.is_upper() {
+                normal < 0.0
+            } else {
+                normal > 0.0
+            },
+            "{side:?} pushed outwards"
+        );
     }
 }
-

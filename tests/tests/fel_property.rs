@@ -52,7 +52,10 @@ proptest! {
 #[test]
 fn packed_events_keep_their_targets() {
     for target in [
-        Target::Disk { partner: 12345, counter: 7 },
+        Target::Disk {
+            partner: 12345,
+            counter: 7,
+        },
         Target::Wall(Side::Top),
         Target::Cross(Side::Left),
         Target::Repredict,

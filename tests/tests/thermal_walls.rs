@@ -18,7 +18,15 @@ impl Observer for KineticIntegral {
 fn gas_between_walls(wall: Wall, seed: u64) -> Simulation {
     let (n, l) = (300, 40.0);
     let mut g = rng(seed);
-    let r = init::positions(n, [l, l], [true, false], 1.0, init::Placement::Random, &mut g).unwrap();
+    let r = init::positions(
+        n,
+        [l, l],
+        [true, false],
+        1.0,
+        init::Placement::Random,
+        &mut g,
+    )
+    .unwrap();
     // start hot, so that relaxing to T = 1 is something the walls must do
     let disks = init::disks_of_one_species(&r, 1.0, 2.0, &mut g);
     let walls = Walls::new(Wall::Periodic, Wall::Periodic, wall, wall);
@@ -57,12 +65,27 @@ fn thermal_non_slip_walls_at_t1_give_a_gas_at_t1() {
 fn moving_thermal_walls_exchange_momentum_along_the_wall() {
     let (n, l) = (300, 40.0);
     let mut g = rng(3);
-    let r = init::positions(n, [l, l], [true, false], 1.0, init::Placement::Random, &mut g).unwrap();
+    let r = init::positions(
+        n,
+        [l, l],
+        [true, false],
+        1.0,
+        init::Placement::Random,
+        &mut g,
+    )
+    .unwrap();
     let disks = init::disks_of_one_species(&r, 1.0, 1.0, &mut g);
-    let bottom = Wall::MovingThermal { temperature: 1.0, velocity: -1.0 };
-    let top = Wall::MovingThermal { temperature: 1.0, velocity: 1.0 };
+    let bottom = Wall::MovingThermal {
+        temperature: 1.0,
+        velocity: -1.0,
+    };
+    let top = Wall::MovingThermal {
+        temperature: 1.0,
+        velocity: 1.0,
+    };
     let walls = Walls::new(Wall::Periodic, Wall::Periodic, bottom, top);
-    let mut sim: Simulation = Simulation::new(&Scene::new(l, l, walls), &disks, engine::Free, 3).unwrap();
+    let mut sim: Simulation =
+        Simulation::new(&Scene::new(l, l, walls), &disks, engine::Free, 3).unwrap();
     sim.run_collisions(300_000, &mut ());
     let tally = sim.wall_tally();
     // a sheared gas: the top wall drags it along +x, the bottom along −x

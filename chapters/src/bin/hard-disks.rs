@@ -9,19 +9,24 @@
 //!
 //! `--sweep` measures the equation of state over ρ_A = 0.05 … 0.70 in parallel.
 
+use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Series, Style};
-use chapters::exit_on_input_error;
 use clap::Parser;
 use engine::stats::mean_stderr;
-use engine::{Counters, Free, InputError, Observer, Particle, Scene, Simulation, SpeedHistogram, Walls, init, theory};
+use engine::{
+    Counters, Free, InputError, Observer, Particle, Scene, Simulation, SpeedHistogram, Walls, init,
+    theory,
+};
 use rand::SeedableRng;
 use rayon::prelude::*;
 use std::path::PathBuf;
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
-#[command(about = "Hard disks at equilibrium: Fig. 4, the equation of state, Table 4 (Problem 1.4)")]
+#[command(
+    about = "Hard disks at equilibrium: Fig. 4, the equation of state, Table 4 (Problem 1.4)"
+)]
 struct Args {
     /// Number of disks.
     #[arg(long, default_value_t = 24_000)]
@@ -79,12 +84,26 @@ impl Params {
         }
         let collisions = args.collisions.unwrap_or(default_collisions);
         if collisions < args.blocks as u64 * 100 {
-            return Err(InputError::range("collisions", collisions, format!("≥ 100 × blocks = {}", 100 * args.blocks)));
+            return Err(InputError::range(
+                "collisions",
+                collisions,
+                format!("≥ 100 × blocks = {}", 100 * args.blocks),
+            ));
         }
         if args.relax > 1_000_000 {
-            return Err(InputError::range("relax", args.relax, "0 … 1000000 collisions per disk"));
+            return Err(InputError::range(
+                "relax",
+                args.relax,
+                "0 … 1000000 collisions per disk",
+            ));
         }
-        Ok(Params { n, collisions, relax: args.relax, blocks: args.blocks, seed: args.seed })
+        Ok(Params {
+            n,
+            collisions,
+            relax: args.relax,
+            blocks: args.blocks,
+            seed: args.seed,
+        })
     }
 }
 
@@ -126,9 +145,17 @@ fn run_state(density: f64, p: Params) -> Result<State, InputError> {
     init::check_density(density)?;
     let l = init::square_box_side(p.n, density, 1.0);
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(p.seed);
-    let r = init::positions(p.n, [l, l], [true, true], 1.0, init::Placement::Triangular, &mut rng)?;
+    let r = init::positions(
+        p.n,
+        [l, l],
+        [true, true],
+        1.0,
+        init::Placement::Triangular,
+        &mut rng,
+    )?;
     let disks = init::disks_of_one_species(&r, 1.0, 1.0, &mut rng);
-    let mut sim: Simulation = Simulation::new(&Scene::new(l, l, Walls::periodic()), &disks, Free, p.seed)?;
+    let mut sim: Simulation =
+        Simulation::new(&Scene::new(l, l, Walls::periodic()), &disks, Free, p.seed)?;
     sim.run_collisions(p.relax * p.n as u64, &mut ());
 
     let temperature = sim.temperature(); // constant: elastic collisions in a periodic box
@@ -138,7 +165,10 @@ fn run_state(density: f64, p: Params) -> Result<State, InputError> {
     let start = Instant::now();
     let (c0, t_start) = (sim.counters(), sim.time());
     for _ in 0..p.blocks {
-        let mut m = Measure { speeds: SpeedHistogram::new(SPEED_BINS, SPEED_WIDTH), speed_time: 0.0 };
+        let mut m = Measure {
+            speeds: SpeedHistogram::new(SPEED_BINS, SPEED_WIDTH),
+            speed_time: 0.0,
+        };
         sim.sync(&mut ()); // flights before the block belong to no block
         let (collisions0, virial0, t0) = (sim.counters().collisions, sim.virial(), sim.time());
         sim.run_collisions(per_block, &mut m);
@@ -178,7 +208,12 @@ fn run_state(density: f64, p: Params) -> Result<State, InputError> {
 
 fn headline(values: &[f64], reference: Option<f64>, source: &str) -> Headline {
     let (value, stderr) = mean_stderr(values);
-    Headline { value, stderr, reference, source: source.into() }
+    Headline {
+        value,
+        stderr,
+        reference,
+        source: source.into(),
+    }
 }
 
 fn run_facts(summary: &mut Summary, states: &[State]) {
@@ -192,11 +227,17 @@ fn run_facts(summary: &mut Summary, states: &[State]) {
     });
     let seconds: f64 = states.iter().map(|s| s.seconds).sum();
     summary.run("collisions", c.collisions);
-    summary.run("events", serde_json::json!({
-        "collisions": c.collisions, "cell_crossings": c.crossings, "wall_hits": c.wall_hits,
-        "stale": c.stale, "list_overflows": c.overflows,
-    }));
-    summary.run("simulated_time", states.iter().map(|s| s.simulated_time).sum::<f64>());
+    summary.run(
+        "events",
+        serde_json::json!({
+            "collisions": c.collisions, "cell_crossings": c.crossings, "wall_hits": c.wall_hits,
+            "stale": c.stale, "list_overflows": c.overflows,
+        }),
+    );
+    summary.run(
+        "simulated_time",
+        states.iter().map(|s| s.simulated_time).sum::<f64>(),
+    );
     summary.run("wall_seconds", seconds);
     summary.run("collisions_per_second", c.collisions as f64 / seconds);
     summary.run("bytes_per_particle", states[0].bytes_per_particle);
@@ -227,25 +268,68 @@ fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
         max_dev = max_dev.max((h - maxwell).abs());
         rows.push(vec![0.5 * (a + b), h, maxwell, e]);
     }
-    write_csv(&args.out, "speeds.csv", &["speed", "density", "maxwell", "stderr"], &rows)?;
+    write_csv(
+        &args.out,
+        "speeds.csv",
+        &["speed", "density", "maxwell", "stderr"],
+        &rows,
+    )?;
     let chart = Chart {
-        title: format!("Speed distribution, N = {}, ρ_A = {rho}, {} collisions", p.n, s.measured_collisions),
+        title: format!(
+            "Speed distribution, N = {}, ρ_A = {rho}, {} collisions",
+            p.n, s.measured_collisions
+        ),
         x_label: "speed c (units of √(k_B T₀/m))".into(),
         y_label: "probability density of c".into(),
         series: vec![
-            Series { label: "2D Maxwell (m c/k_B T) exp(−m c²/2k_B T)".into(), points: rows.iter().map(|r| (r[0], r[2])).collect(), errors: None, style: Style::Line },
-            Series { label: "simulation (time average)".into(), points: rows.iter().map(|r| (r[0], r[1])).collect(), errors: Some(rows.iter().map(|r| r[3]).collect()), style: Style::Points },
+            Series {
+                label: "2D Maxwell (m c/k_B T) exp(−m c²/2k_B T)".into(),
+                points: rows.iter().map(|r| (r[0], r[2])).collect(),
+                errors: None,
+                style: Style::Line,
+            },
+            Series {
+                label: "simulation (time average)".into(),
+                points: rows.iter().map(|r| (r[0], r[1])).collect(),
+                errors: Some(rows.iter().map(|r| r[3]).collect()),
+                style: Style::Points,
+            },
         ],
     };
     chart.write(&args.out, "speeds")?;
-    summary.result("speed_chi2_per_dof", Headline { value: chi2 / dof as f64, stderr: Some((2.0 / dof as f64).sqrt()), reference: Some(1.0), source: format!("χ²/dof of the histogram against 2D Maxwell, {dof} bins, block error bars") });
-    summary.result("speed_max_deviation", Headline { value: max_dev, stderr: None, reference: Some(0.0), source: "max |histogram − Maxwell| over bins".into() });
+    summary.result(
+        "speed_chi2_per_dof",
+        Headline {
+            value: chi2 / dof as f64,
+            stderr: Some((2.0 / dof as f64).sqrt()),
+            reference: Some(1.0),
+            source: format!(
+                "χ²/dof of the histogram against 2D Maxwell, {dof} bins, block error bars"
+            ),
+        },
+    );
+    summary.result(
+        "speed_max_deviation",
+        Headline {
+            value: max_dev,
+            stderr: None,
+            reference: Some(0.0),
+            source: "max |histogram − Maxwell| over bins".into(),
+        },
+    );
 
     equilibrium_results(&mut summary, &s);
     let path = summary.write(&args.out)?;
     print_headlines(&s);
-    println!("speed histogram: χ²/dof = {:.3} over {dof} bins (1 ± {:.2} expected)", chi2 / dof as f64, (2.0 / dof as f64).sqrt());
-    println!("wrote {} and speeds.csv, speeds.png, speeds.svg", path.display());
+    println!(
+        "speed histogram: χ²/dof = {:.3} over {dof} bins (1 ± {:.2} expected)",
+        chi2 / dof as f64,
+        (2.0 / dof as f64).sqrt()
+    );
+    println!(
+        "wrote {} and speeds.csv, speeds.png, speeds.svg",
+        path.display()
+    );
     Ok(())
 }
 
@@ -255,14 +339,64 @@ fn equilibrium_results(summary: &mut Summary, s: &State) {
     let chi: Vec<f64> = s.z.iter().map(|z| (z - 1.0) / (2.0 * rho)).collect();
     let chi_h = theory::chi_henderson(rho);
     let ell: Vec<f64> = s.v_th.iter().zip(&s.nu).map(|(v, nu)| v / nu).collect();
-    let identity: Vec<f64> = s.z.iter().zip(&s.nu).map(|(z, nu)| z - theory::z_from_collision_frequency(*nu, 1.0, t, 1.0)).collect();
-    summary.result("Z", headline(&s.z, Some(theory::henderson_z(rho)), "Henderson eq 4; stderr from block averages"));
-    summary.result("chi", headline(&chi, Some(chi_h), "eq 5 (Henderson); χ = (Z − 1)/(2ρ_A)"));
-    summary.result("collision_frequency", headline(&s.nu, Some(theory::collision_frequency(rho, chi_h, 1.0, t, 1.0)), "Table 4 with eq 5: ν = 2χnσ√(πk_BT/m)"));
-    summary.result("mean_free_path", headline(&ell, Some(theory::mean_free_path(rho, chi_h, 1.0)), "Table 4 with eq 5: ℓ = πσ/(8√2 χ ρ_A); measured ℓ = ⟨|c|⟩/ν"));
-    summary.result("thermal_velocity", headline(&s.v_th, Some(theory::thermal_velocity(t, 1.0)), "Table 4: v_th = √(πk_BT/2m)"));
-    summary.result("temperature", Headline { value: t, stderr: None, reference: Some(1.0), source: "kinetic temperature 2K/(dN), constant in an elastic periodic box".into() });
-    summary.result("identity_residual", headline(&identity, Some(0.0), "Z − [1 + (√π/4) ν σ √(m/k_BT)]: exact at equilibrium (book, hard-disks)"));
+    let identity: Vec<f64> =
+        s.z.iter()
+            .zip(&s.nu)
+            .map(|(z, nu)| z - theory::z_from_collision_frequency(*nu, 1.0, t, 1.0))
+            .collect();
+    summary.result(
+        "Z",
+        headline(
+            &s.z,
+            Some(theory::henderson_z(rho)),
+            "Henderson eq 4; stderr from block averages",
+        ),
+    );
+    summary.result(
+        "chi",
+        headline(&chi, Some(chi_h), "eq 5 (Henderson); χ = (Z − 1)/(2ρ_A)"),
+    );
+    summary.result(
+        "collision_frequency",
+        headline(
+            &s.nu,
+            Some(theory::collision_frequency(rho, chi_h, 1.0, t, 1.0)),
+            "Table 4 with eq 5: ν = 2χnσ√(πk_BT/m)",
+        ),
+    );
+    summary.result(
+        "mean_free_path",
+        headline(
+            &ell,
+            Some(theory::mean_free_path(rho, chi_h, 1.0)),
+            "Table 4 with eq 5: ℓ = πσ/(8√2 χ ρ_A); measured ℓ = ⟨|c|⟩/ν",
+        ),
+    );
+    summary.result(
+        "thermal_velocity",
+        headline(
+            &s.v_th,
+            Some(theory::thermal_velocity(t, 1.0)),
+            "Table 4: v_th = √(πk_BT/2m)",
+        ),
+    );
+    summary.result(
+        "temperature",
+        Headline {
+            value: t,
+            stderr: None,
+            reference: Some(1.0),
+            source: "kinetic temperature 2K/(dN), constant in an elastic periodic box".into(),
+        },
+    );
+    summary.result(
+        "identity_residual",
+        headline(
+            &identity,
+            Some(0.0),
+            "Z − [1 + (√π/4) ν σ √(m/k_BT)]: exact at equilibrium (book, hard-disks)",
+        ),
+    );
 }
 
 fn print_headlines(s: &State) {
@@ -270,10 +404,28 @@ fn print_headlines(s: &State) {
     let (z, ze) = mean_stderr(&s.z);
     let (nu, nue) = mean_stderr(&s.nu);
     let chi_h = theory::chi_henderson(rho);
-    println!("hard disks, N = {}, ρ_A = {rho}: {} collisions in {:.1} s ({:.2} M collisions/s)", s.n, s.measured_collisions, s.seconds, s.measured_collisions as f64 / s.seconds / 1e6);
-    println!("  Z = {z:.4} ± {:.4}   (Henderson eq 4: {:.4})", ze.unwrap_or(f64::NAN), theory::henderson_z(rho));
-    println!("  ν = {nu:.4} ± {:.4}   (Enskog, Table 4 + eq 5: {:.4})", nue.unwrap_or(f64::NAN), theory::collision_frequency(rho, chi_h, 1.0, s.temperature, 1.0));
-    println!("  identity Z − 1 = (√π/4) ν √(m/T): {:.5} vs {:.5}", z - 1.0, theory::z_from_collision_frequency(nu, 1.0, s.temperature, 1.0) - 1.0);
+    println!(
+        "hard disks, N = {}, ρ_A = {rho}: {} collisions in {:.1} s ({:.2} M collisions/s)",
+        s.n,
+        s.measured_collisions,
+        s.seconds,
+        s.measured_collisions as f64 / s.seconds / 1e6
+    );
+    println!(
+        "  Z = {z:.4} ± {:.4}   (Henderson eq 4: {:.4})",
+        ze.unwrap_or(f64::NAN),
+        theory::henderson_z(rho)
+    );
+    println!(
+        "  ν = {nu:.4} ± {:.4}   (Enskog, Table 4 + eq 5: {:.4})",
+        nue.unwrap_or(f64::NAN),
+        theory::collision_frequency(rho, chi_h, 1.0, s.temperature, 1.0)
+    );
+    println!(
+        "  identity Z − 1 = (√π/4) ν √(m/T): {:.5} vs {:.5}",
+        z - 1.0,
+        theory::z_from_collision_frequency(nu, 1.0, s.temperature, 1.0) - 1.0
+    );
 }
 
 fn inputs(summary: &mut Summary, args: &Args, p: Params) {
@@ -290,8 +442,17 @@ fn inputs(summary: &mut Summary, args: &Args, p: Params) {
 }
 
 fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
-    let densities: Vec<f64> = if args.quick { vec![0.1, 0.3, 0.5, 0.7] } else { (1..=14).map(|k| 0.05 * k as f64).collect() };
-    let states: Vec<State> = exit_on_input_error(densities.par_iter().map(|&d| run_state(d, p)).collect::<Result<_, _>>());
+    let densities: Vec<f64> = if args.quick {
+        vec![0.1, 0.3, 0.5, 0.7]
+    } else {
+        (1..=14).map(|k| 0.05 * k as f64).collect()
+    };
+    let states: Vec<State> = exit_on_input_error(
+        densities
+            .par_iter()
+            .map(|&d| run_state(d, p))
+            .collect::<Result<_, _>>(),
+    );
     let mut summary = Summary::default();
     inputs(&mut summary, args, p);
     summary.input("densities", densities.clone());
@@ -304,23 +465,66 @@ fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
         let chi_h = theory::chi_henderson(rho);
         let ze = ze.unwrap_or(f64::NAN);
         rows.push(vec![
-            rho, z, ze, theory::henderson_z(rho),
-            (z - 1.0) / (2.0 * rho), ze / (2.0 * rho), chi_h,
-            nu, nue.unwrap_or(f64::NAN), theory::collision_frequency(rho, chi_h, 1.0, s.temperature, 1.0),
+            rho,
+            z,
+            ze,
+            theory::henderson_z(rho),
+            (z - 1.0) / (2.0 * rho),
+            ze / (2.0 * rho),
+            chi_h,
+            nu,
+            nue.unwrap_or(f64::NAN),
+            theory::collision_frequency(rho, chi_h, 1.0, s.temperature, 1.0),
             theory::z_from_collision_frequency(nu, 1.0, s.temperature, 1.0),
         ]);
-        println!("ρ_A = {rho:.2}: Z = {z:.4} ± {ze:.4} (Henderson {:.4}), ν = {nu:.4} (Enskog {:.4})", theory::henderson_z(rho), rows.last().unwrap()[9]);
+        println!(
+            "ρ_A = {rho:.2}: Z = {z:.4} ± {ze:.4} (Henderson {:.4}), ν = {nu:.4} (Enskog {:.4})",
+            theory::henderson_z(rho),
+            rows.last().unwrap()[9]
+        );
     }
-    write_csv(&args.out, "eos.csv", &["density", "Z", "Z_stderr", "Z_henderson", "chi", "chi_stderr", "chi_henderson", "nu", "nu_stderr", "nu_enskog", "Z_from_nu"], &rows)?;
+    write_csv(
+        &args.out,
+        "eos.csv",
+        &[
+            "density",
+            "Z",
+            "Z_stderr",
+            "Z_henderson",
+            "chi",
+            "chi_stderr",
+            "chi_henderson",
+            "nu",
+            "nu_stderr",
+            "nu_enskog",
+            "Z_from_nu",
+        ],
+        &rows,
+    )?;
     let fine: Vec<f64> = (0..=140).map(|k| 0.005 * k as f64).collect();
     Chart {
         title: format!("Equation of state of hard disks, N = {}", p.n),
         x_label: "area density ρ_A".into(),
         y_label: "Z = pA/(N k_B T)".into(),
         series: vec![
-            Series { label: "Henderson eq 4".into(), points: fine.iter().map(|&r| (r, theory::henderson_z(r))).collect(), errors: None, style: Style::Line },
-            Series { label: "simulation (virial)".into(), points: rows.iter().map(|r| (r[0], r[1])).collect(), errors: Some(rows.iter().map(|r| r[2]).collect()), style: Style::Points },
-            Series { label: "from collision rate (exact identity)".into(), points: rows.iter().map(|r| (r[0], r[10])).collect(), errors: None, style: Style::Points },
+            Series {
+                label: "Henderson eq 4".into(),
+                points: fine.iter().map(|&r| (r, theory::henderson_z(r))).collect(),
+                errors: None,
+                style: Style::Line,
+            },
+            Series {
+                label: "simulation (virial)".into(),
+                points: rows.iter().map(|r| (r[0], r[1])).collect(),
+                errors: Some(rows.iter().map(|r| r[2]).collect()),
+                style: Style::Points,
+            },
+            Series {
+                label: "from collision rate (exact identity)".into(),
+                points: rows.iter().map(|r| (r[0], r[10])).collect(),
+                errors: None,
+                style: Style::Points,
+            },
         ],
     }
     .write(&args.out, "eos")?;
@@ -329,24 +533,51 @@ fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
         x_label: "area density ρ_A".into(),
         y_label: "χ = g(σ⁺)".into(),
         series: vec![
-            Series { label: "eq 5 (Henderson)".into(), points: fine.iter().map(|&r| (r, theory::chi_henderson(r))).collect(), errors: None, style: Style::Line },
-            Series { label: "simulation, (Z − 1)/(2ρ_A)".into(), points: rows.iter().map(|r| (r[0], r[4])).collect(), errors: Some(rows.iter().map(|r| r[5]).collect()), style: Style::Points },
+            Series {
+                label: "eq 5 (Henderson)".into(),
+                points: fine
+                    .iter()
+                    .map(|&r| (r, theory::chi_henderson(r)))
+                    .collect(),
+                errors: None,
+                style: Style::Line,
+            },
+            Series {
+                label: "simulation, (Z − 1)/(2ρ_A)".into(),
+                points: rows.iter().map(|r| (r[0], r[4])).collect(),
+                errors: Some(rows.iter().map(|r| r[5]).collect()),
+                style: Style::Points,
+            },
         ],
     }
     .write(&args.out, "chi")?;
     // The headline keys describe the state at --density if the sweep has it, else the sweep's first.
-    let pick = states.iter().find(|s| (s.density - args.density).abs() < 1e-9).unwrap_or(&states[0]);
+    let pick = states
+        .iter()
+        .find(|s| (s.density - args.density).abs() < 1e-9)
+        .unwrap_or(&states[0]);
     equilibrium_results(&mut summary, pick);
     summary.input("headline_density", pick.density);
     let path = summary.write(&args.out)?;
-    println!("wrote {} and eos.csv, eos.png/svg, chi.png/svg", path.display());
+    println!(
+        "wrote {} and eos.csv, eos.png/svg, chi.png/svg",
+        path.display()
+    );
     Ok(())
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args = Args::parse();
+    let args: Args = chapters::parse_args();
     let p = exit_on_input_error(Params::from(&args));
     exit_on_input_error(init::check_density(args.density));
+    // Nothing is written until every input is known to be valid.
+    if !args.sweep {
+        exit_on_input_error(init::check_lattice(p.n, args.density, [true, true], 1.0));
+    }
     std::fs::create_dir_all(&args.out)?;
-    if args.sweep { sweep(&args, p) } else { single(&args, p) }
+    if args.sweep {
+        sweep(&args, p)
+    } else {
+        single(&args, p)
+    }
 }
