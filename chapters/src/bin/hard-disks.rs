@@ -25,7 +25,8 @@ use std::time::Instant;
 
 #[derive(Parser, Debug)]
 #[command(
-    about = "Hard disks at equilibrium: Fig. 4, the equation of state, Table 4 (Problem 1.4)"
+    about = "Hard disks at equilibrium: Fig. 4, the equation of state, Table 4 (Problem 1.4)",
+    allow_negative_numbers = true
 )]
 struct Args {
     /// Number of disks.
