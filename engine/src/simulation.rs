@@ -88,6 +88,35 @@ pub struct Counters {
     pub overflows: u64,
 }
 
+impl std::ops::Add for Counters {
+    type Output = Counters;
+    fn add(self, o: Counters) -> Counters {
+        Counters {
+            collisions: self.collisions + o.collisions,
+            wall_hits: self.wall_hits + o.wall_hits,
+            crossings: self.crossings + o.crossings,
+            timers: self.timers + o.timers,
+            stale: self.stale + o.stale,
+            overflows: self.overflows + o.overflows,
+        }
+    }
+}
+
+impl std::ops::Sub for Counters {
+    type Output = Counters;
+    /// The events between two readings of the counters.
+    fn sub(self, o: Counters) -> Counters {
+        Counters {
+            collisions: self.collisions - o.collisions,
+            wall_hits: self.wall_hits - o.wall_hits,
+            crossings: self.crossings - o.crossings,
+            timers: self.timers - o.timers,
+            stale: self.stale - o.stale,
+            overflows: self.overflows - o.overflows,
+        }
+    }
+}
+
 /// Momentum and energy that one wall gave the gas, summed over its hits.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WallTally {

@@ -15,7 +15,8 @@ impl Observer for KineticIntegral {
     }
 }
 
-fn gas_between_walls(wall: Wall, seed: u64) -> Simulation {
+/// 300 disks started at temperature `t0` between a `bottom` and a `top` wall, periodic sideways.
+fn gas_between_walls(bottom: Wall, top: Wall, t0: f64, seed: u64) -> Simulation {
     let (n, l) = (300, 40.0);
     let mut g = rng(seed);
     let r = init::positions(
@@ -27,14 +28,14 @@ fn gas_between_walls(wall: Wall, seed: u64) -> Simulation {
         &mut g,
     )
     .unwrap();
-    // start hot, so that relaxing to T = 1 is something the walls must do
-    let disks = init::disks_of_one_species(&r, 1.0, 2.0, &mut g);
-    let walls = Walls::new(Wall::Periodic, Wall::Periodic, wall, wall);
+    let disks = init::disks_of_one_species(&r, 1.0, t0, &mut g);
+    let walls = Walls::new(Wall::Periodic, Wall::Periodic, bottom, top);
     Simulation::new(&Scene::new(l, l, walls), &disks, engine::Free, seed).unwrap()
 }
 
 fn measured_temperature(wall: Wall) -> (f64, f64) {
-    let mut sim = gas_between_walls(wall, 9);
+    // start hot, so that relaxing to T = 1 is something the walls must do
+    let mut sim = gas_between_walls(wall, wall, 2.0, 9);
     sim.run_collisions(200_000, &mut ());
     let mut blocks = Vec::new();
     for _ in 0..20 {
@@ -63,18 +64,6 @@ fn thermal_non_slip_walls_at_t1_give_a_gas_at_t1() {
 
 #[test]
 fn moving_thermal_walls_exchange_momentum_along_the_wall() {
-    let (n, l) = (300, 40.0);
-    let mut g = rng(3);
-    let r = init::positions(
-        n,
-        [l, l],
-        [true, false],
-        1.0,
-        init::Placement::Random,
-        &mut g,
-    )
-    .unwrap();
-    let disks = init::disks_of_one_species(&r, 1.0, 1.0, &mut g);
     let bottom = Wall::MovingThermal {
         temperature: 1.0,
         velocity: -1.0,
@@ -83,9 +72,7 @@ fn moving_thermal_walls_exchange_momentum_along_the_wall() {
         temperature: 1.0,
         velocity: 1.0,
     };
-    let walls = Walls::new(Wall::Periodic, Wall::Periodic, bottom, top);
-    let mut sim: Simulation =
-        Simulation::new(&Scene::new(l, l, walls), &disks, engine::Free, 3).unwrap();
+    let mut sim = gas_between_walls(bottom, top, 1.0, 3);
     sim.run_collisions(300_000, &mut ());
     let tally = sim.wall_tally();
     // a sheared gas: the top wall drags it along +x, the bottom along −x

@@ -182,15 +182,7 @@ fn run_state(density: f64, p: Params) -> Result<State, InputError> {
         speed_density.push(m.speeds.density());
     }
     // ANCHOR_END: run_state
-    let c = sim.counters();
-    let counters = Counters {
-        collisions: c.collisions - c0.collisions,
-        wall_hits: c.wall_hits - c0.wall_hits,
-        crossings: c.crossings - c0.crossings,
-        timers: c.timers - c0.timers,
-        stale: c.stale - c0.stale,
-        overflows: c.overflows - c0.overflows,
-    };
+    let counters = sim.counters() - c0;
     Ok(State {
         n: p.n,
         density,
@@ -218,14 +210,9 @@ fn headline(values: &[f64], reference: Option<f64>, source: &str) -> Headline {
 }
 
 fn run_facts(summary: &mut Summary, states: &[State]) {
-    let c = states.iter().fold(Counters::default(), |a, s| Counters {
-        collisions: a.collisions + s.counters.collisions,
-        wall_hits: a.wall_hits + s.counters.wall_hits,
-        crossings: a.crossings + s.counters.crossings,
-        timers: a.timers + s.counters.timers,
-        stale: a.stale + s.counters.stale,
-        overflows: a.overflows + s.counters.overflows,
-    });
+    let c = states
+        .iter()
+        .fold(Counters::default(), |a, s| a + s.counters);
     let seconds: f64 = states.iter().map(|s| s.seconds).sum();
     summary.run("collisions", c.collisions);
     summary.run(
