@@ -6,6 +6,12 @@
 use serde_json::{Map, Value, json};
 use std::path::{Path, PathBuf};
 
+/// Creates the output folder if needed. Every writer calls it, so a folder appears only when a run
+/// has results to put in it.
+pub fn ensure_dir(dir: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)
+}
+
 /// A headline number with its error bar and what it is compared with.
 pub struct Headline {
     /// Measured value.
@@ -51,6 +57,7 @@ impl Summary {
 
     /// Writes `summary.json` into `dir`.
     pub fn write(&self, dir: &Path) -> std::io::Result<PathBuf> {
+        ensure_dir(dir)?;
         let path = dir.join("summary.json");
         let v = json!({ "inputs": self.inputs, "run": self.run, "results": self.results });
         std::fs::write(&path, serde_json::to_string_pretty(&v)? + "\n")?;
@@ -65,6 +72,7 @@ pub fn write_csv(
     header: &[&str],
     rows: &[Vec<f64>],
 ) -> std::io::Result<PathBuf> {
+    ensure_dir(dir)?;
     let path = dir.join(name);
     let mut w = csv::Writer::from_path(&path)?;
     w.write_record(header)?;

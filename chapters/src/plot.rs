@@ -27,6 +27,32 @@ pub struct Series {
     pub style: Style,
 }
 
+impl Series {
+    /// A theory curve.
+    pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Series {
+            label: label.into(),
+            points,
+            errors: None,
+            style: Style::Line,
+        }
+    }
+
+    /// Measured points, with one-standard-error bars if `errors` is given.
+    pub fn data(
+        label: impl Into<String>,
+        points: Vec<(f64, f64)>,
+        errors: Option<Vec<f64>>,
+    ) -> Self {
+        Series {
+            label: label.into(),
+            points,
+            errors,
+            style: Style::Points,
+        }
+    }
+}
+
 /// A chart: axes with labels (with units) and a legend.
 pub struct Chart {
     /// Title.
@@ -62,6 +88,7 @@ impl Chart {
     /// Writes `<stem>.png` and `<stem>.svg` into `dir`.
     pub fn write(&self, dir: &Path, stem: &str) -> Result<(), Box<dyn std::error::Error>> {
         register_fonts();
+        crate::output::ensure_dir(dir)?;
         let png = dir.join(format!("{stem}.png"));
         let svg = dir.join(format!("{stem}.svg"));
         self.draw(BitMapBackend::new(&png, (900, 600)).into_drawing_area())?;

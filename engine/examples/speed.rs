@@ -3,7 +3,7 @@
 //!
 //! `cargo run --release -p engine --example speed -- N RHO` (defaults 10000 0.3). The numbers in the
 //! book's engine chapter come from this command; the `bench` binary (issue 9) will supersede it.
-use engine::{Free, Scene, Simulation, Walls, init};
+use engine::{Free, Simulation, Walls, init};
 use rand::SeedableRng;
 
 fn main() {
@@ -16,20 +16,20 @@ fn main() {
         .get(2)
         .map_or(Ok(0.3), |s| s.parse())
         .expect("RHO: a density below 0.9");
-    let l = init::square_box_side(n, rho, 1.0);
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
-    let r = init::positions(
+    let (scene, disks) = init::square_box_gas(
         n,
-        [l, l],
-        [true, true],
-        1.0,
+        rho,
+        Walls::periodic(),
         init::Placement::Triangular,
+        1.0,
         &mut rng,
     )
-    .expect("placeable");
-    let disks = init::disks_of_one_species(&r, 1.0, 1.0, &mut rng);
-    let mut sim: Simulation =
-        Simulation::new(&Scene::new(l, l, Walls::periodic()), &disks, Free, 1).expect("valid");
+    .unwrap_or_else(|e| {
+        eprintln!("error: {e}");
+        std::process::exit(2)
+    });
+    let mut sim: Simulation = Simulation::new(&scene, &disks, Free, 1).expect("valid");
     sim.run_collisions(20 * n as u64, &mut ());
     let (c0, e0) = (sim.counters(), sim.kinetic_energy());
     let start = std::time::Instant::now();

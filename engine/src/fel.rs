@@ -238,7 +238,8 @@ impl EventLists {
 
     /// Bytes of heap memory held.
     pub fn heap_bytes(&self) -> usize {
-        self.slots.capacity() * std::mem::size_of::<Event>() + self.len.capacity() * 10
+        // per disk: its slots, plus len (u8), best (u8) and horizon (f64)
+        self.slots.capacity() * std::mem::size_of::<Event>() + self.len.capacity() * (1 + 1 + 8)
     }
 }
 

@@ -5,8 +5,9 @@
 //! total momentum and scaled so the kinetic temperature 2K/(dN) is exactly T.
 
 use crate::error::InputError;
-use crate::simulation::Disk;
+use crate::simulation::{Disk, Scene};
 use crate::vec2::Vec2;
+use crate::walls::Walls;
 use rand::seq::SliceRandom;
 use rand::{Rng, RngExt};
 use rand_distr::{Distribution, StandardNormal};
@@ -52,29 +53,18 @@ pub fn check_temperature(t: f64) -> Result<(), InputError> {
     }
 }
 
-/// Checks that `n` disks of diameter `sigma` at area `density` fit on a triangular lattice in a
-/// square periodic-or-walled box, without placing them.
-pub fn check_lattice(
-    n: usize,
-    density: f64,
-    periodic: [bool; 2],
-    sigma: f64,
-) -> Result<(), InputError> {
-    check_density(density)?;
-    let l = square_box_side(n, density, sigma);
-    lattice_spacing_check(n, [l, l], periodic, sigma, true)
-}
-
-fn lattice_spacing_check(
+/// The lattice with the largest spacing, as (columns, rows), or the error naming the density that the
+/// box cannot hold.
+fn fitting_lattice(
     n: usize,
     l: [f64; 2],
     periodic: [bool; 2],
     sigma: f64,
     tri: bool,
-) -> Result<(), InputError> {
-    let (_, _, spacing) = best_lattice(n, l, periodic, sigma, tri);
+) -> Result<(usize, usize), InputError> {
+    let (cols, rows, spacing) = best_lattice(n, l, periodic, sigma, tri);
     if spacing >= sigma * (1.0 + 1e-12) {
-        return Ok(());
+        return Ok((cols, rows));
     }
     // The density the same lattice would reach with spacing σ, to tell the user the limit.
     let rho = std::f64::consts::PI * n as f64 * sigma * sigma / (4.0 * l[0] * l[1]);
@@ -103,8 +93,7 @@ pub fn positions<R: Rng>(
         Placement::Random => random_positions(n, l, periodic, sigma, rng),
         Placement::Triangular | Placement::Square => {
             let tri = placement == Placement::Triangular;
-            lattice_spacing_check(n, l, periodic, sigma, tri)?;
-            let (cols, rows, _) = best_lattice(n, l, periodic, sigma, tri);
+            let (cols, rows) = fitting_lattice(n, l, periodic, sigma, tri)?;
             let sites = lattice_sites(cols, rows, l, periodic, sigma, tri);
             // Leave the vacancies at random places, then restore row order: disks near in space are then
             // near in memory, which the event loop's cache traffic rewards.
@@ -333,4 +322,33 @@ pub fn disks_of_one_species<R: Rng>(
         .zip(v)
         .map(|(&r, v)| Disk { r, v, species: 0 })
         .collect()
+}
+
+/// The usual starting state: `n` unit disks at area `density` in a square box with `walls`, placed by
+/// `placement`, Maxwellian at `temperature`. Returns the scene (no timers) and the disks.
+///
+/// ```
+/// use engine::{init, Walls};
+/// let mut rng = <rand_xoshiro::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(1);
+/// let (scene, disks) = init::square_box_gas(500, 0.3, Walls::periodic(), init::Placement::Triangular, 1.0, &mut rng).unwrap();
+/// assert_eq!(disks.len(), 500);
+/// assert!((scene.lx - init::square_box_side(500, 0.3, 1.0)).abs() < 1e-12);
+/// ```
+pub fn square_box_gas<R: Rng>(
+    n: usize,
+    density: f64,
+    walls: Walls,
+    placement: Placement,
+    temperature: f64,
+    rng: &mut R,
+) -> Result<(Scene, Vec<Disk>), InputError> {
+    check_density(density)?;
+    check_temperature(temperature)?;
+    let l = square_box_side(n, density, 1.0);
+    let periodic = [walls.periodic_axis(0), walls.periodic_axis(1)];
+    let r = positions(n, [l, l], periodic, 1.0, placement, rng)?;
+    Ok((
+        Scene::new(l, l, walls),
+        disks_of_one_species(&r, 1.0, temperature, rng),
+    ))
 }

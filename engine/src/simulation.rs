@@ -728,21 +728,6 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         best
     }
 
-    /// The next event the future event list holds for disk `i`, as (time, target); for tests and tools.
-    pub fn next_event_of(&self, i: usize) -> Option<Event> {
-        self.lists
-            .events(i)
-            .iter()
-            .filter(|e| match e.target() {
-                Target::Disk { partner, counter } => {
-                    self.particles[partner as usize].counter == counter
-                }
-                _ => true,
-            })
-            .min_by(|a, b| a.time.total_cmp(&b.time))
-            .map(|e| Event::new(e.time + self.origin, e.target()))
-    }
-
     /// Bytes of memory held per disk by the engine's arrays and lists.
     pub fn bytes_per_particle(&self) -> f64 {
         let fixed = std::mem::size_of::<Particle>() + 8; // particles, and the cells' two link arrays

@@ -25,11 +25,6 @@ pub fn chi_henderson(rho: f64) -> f64 {
     (1.0 - 7.0 * rho / 16.0) / ((1.0 - rho) * (1.0 - rho))
 }
 
-/// Number density n = 4ρ_A/(π σ²) (eq 2).
-pub fn number_density(rho: f64, sigma: f64) -> f64 {
-    4.0 * rho / (PI * sigma * sigma)
-}
-
 /// Thermal velocity v_th = ⟨|c|⟩ = √(π k_B T/(2m)) in 2D (Table 4).
 pub fn thermal_velocity(t: f64, m: f64) -> f64 {
     (PI * t / (2.0 * m)).sqrt()

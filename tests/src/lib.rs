@@ -20,15 +20,19 @@ pub fn square_box_disks(
     random: bool,
     seed: u64,
 ) -> (f64, Vec<Disk>) {
-    let l = init::square_box_side(n, rho, 1.0);
-    let mut g = rng(seed);
+    let walls = if periodic {
+        Walls::periodic()
+    } else {
+        Walls::specular()
+    };
     let placement = if random {
         init::Placement::Random
     } else {
         init::Placement::Triangular
     };
-    let r = init::positions(n, [l, l], [periodic; 2], 1.0, placement, &mut g).expect("placeable");
-    (l, init::disks_of_one_species(&r, 1.0, 1.0, &mut g))
+    let (scene, disks) =
+        init::square_box_gas(n, rho, walls, placement, 1.0, &mut rng(seed)).expect("placeable");
+    (scene.lx, disks)
 }
 
 /// The engine on that state (CBT queue, free flight).

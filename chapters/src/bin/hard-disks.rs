@@ -11,12 +11,11 @@
 
 use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
-use chapters::plot::{Chart, Series, Style};
+use chapters::plot::{Chart, Series};
 use clap::Parser;
 use engine::stats::mean_stderr;
 use engine::{
-    Counters, Free, InputError, Observer, Particle, Scene, Simulation, SpeedHistogram, Walls, init,
-    theory,
+    Counters, Free, InputError, Observer, Particle, Simulation, SpeedHistogram, Walls, init, theory,
 };
 use rand::SeedableRng;
 use rayon::prelude::*;
@@ -143,20 +142,16 @@ struct State {
 // ANCHOR: run_state
 /// Builds the periodic box at `density`, relaxes it and measures `p.blocks` blocks.
 fn run_state(density: f64, p: Params) -> Result<State, InputError> {
-    init::check_density(density)?;
-    let l = init::square_box_side(p.n, density, 1.0);
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(p.seed);
-    let r = init::positions(
+    let (scene, disks) = init::square_box_gas(
         p.n,
-        [l, l],
-        [true, true],
-        1.0,
+        density,
+        Walls::periodic(),
         init::Placement::Triangular,
+        1.0,
         &mut rng,
     )?;
-    let disks = init::disks_of_one_species(&r, 1.0, 1.0, &mut rng);
-    let mut sim: Simulation =
-        Simulation::new(&Scene::new(l, l, Walls::periodic()), &disks, Free, p.seed)?;
+    let mut sim: Simulation = Simulation::new(&scene, &disks, Free, p.seed)?;
     sim.run_collisions(p.relax * p.n as u64, &mut ());
 
     let temperature = sim.temperature(); // constant: elastic collisions in a periodic box
@@ -270,18 +265,15 @@ fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
         x_label: "speed c (units of √(k_B T₀/m))".into(),
         y_label: "probability density of c".into(),
         series: vec![
-            Series {
-                label: "2D Maxwell (m c/k_B T) exp(−m c²/2k_B T)".into(),
-                points: rows.iter().map(|r| (r[0], r[2])).collect(),
-                errors: None,
-                style: Style::Line,
-            },
-            Series {
-                label: "simulation (time average)".into(),
-                points: rows.iter().map(|r| (r[0], r[1])).collect(),
-                errors: Some(rows.iter().map(|r| r[3]).collect()),
-                style: Style::Points,
-            },
+            Series::line(
+                "2D Maxwell (m c/k_B T) exp(−m c²/2k_B T)",
+                rows.iter().map(|r| (r[0], r[2])).collect(),
+            ),
+            Series::data(
+                "simulation (time average)",
+                rows.iter().map(|r| (r[0], r[1])).collect(),
+                Some(rows.iter().map(|r| r[3]).collect()),
+            ),
         ],
     };
     chart.write(&args.out, "speeds")?;
@@ -495,24 +487,20 @@ fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
         x_label: "area density ρ_A".into(),
         y_label: "Z = pA/(N k_B T)".into(),
         series: vec![
-            Series {
-                label: "Henderson eq 4".into(),
-                points: fine.iter().map(|&r| (r, theory::henderson_z(r))).collect(),
-                errors: None,
-                style: Style::Line,
-            },
-            Series {
-                label: "simulation (virial)".into(),
-                points: rows.iter().map(|r| (r[0], r[1])).collect(),
-                errors: Some(rows.iter().map(|r| r[2]).collect()),
-                style: Style::Points,
-            },
-            Series {
-                label: "from collision rate (exact identity)".into(),
-                points: rows.iter().map(|r| (r[0], r[10])).collect(),
-                errors: None,
-                style: Style::Points,
-            },
+            Series::line(
+                "Henderson eq 4",
+                fine.iter().map(|&r| (r, theory::henderson_z(r))).collect(),
+            ),
+            Series::data(
+                "simulation (virial)",
+                rows.iter().map(|r| (r[0], r[1])).collect(),
+                Some(rows.iter().map(|r| r[2]).collect()),
+            ),
+            Series::data(
+                "from collision rate (exact identity)",
+                rows.iter().map(|r| (r[0], r[10])).collect(),
+                None,
+            ),
         ],
     }
     .write(&args.out, "eos")?;
@@ -521,21 +509,17 @@ fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
         x_label: "area density ρ_A".into(),
         y_label: "χ = g(σ⁺)".into(),
         series: vec![
-            Series {
-                label: "eq 5 (Henderson)".into(),
-                points: fine
-                    .iter()
+            Series::line(
+                "eq 5 (Henderson)",
+                fine.iter()
                     .map(|&r| (r, theory::chi_henderson(r)))
                     .collect(),
-                errors: None,
-                style: Style::Line,
-            },
-            Series {
-                label: "simulation, (Z − 1)/(2ρ_A)".into(),
-                points: rows.iter().map(|r| (r[0], r[4])).collect(),
-                errors: Some(rows.iter().map(|r| r[5]).collect()),
-                style: Style::Points,
-            },
+            ),
+            Series::data(
+                "simulation, (Z − 1)/(2ρ_A)",
+                rows.iter().map(|r| (r[0], r[4])).collect(),
+                Some(rows.iter().map(|r| r[5]).collect()),
+            ),
         ],
     }
     .write(&args.out, "chi")?;
@@ -558,11 +542,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Args = chapters::parse_args();
     let p = exit_on_input_error(Params::from(&args));
     exit_on_input_error(init::check_density(args.density));
-    // Nothing is written until every input is known to be valid.
-    if !args.sweep {
-        exit_on_input_error(init::check_lattice(p.n, args.density, [true, true], 1.0));
-    }
-    std::fs::create_dir_all(&args.out)?;
+    // The output helpers create `--out` on their first write, after the run: a refused input leaves
+    // nothing behind.
     if args.sweep {
         sweep(&args, p)
     } else {
