@@ -1,6 +1,7 @@
 //! What every chapter binary shares: writing its outputs the same way (DESIGN.md, "Output of every
 //! chapter binary") and turning input errors into one line and exit code 2.
 
+pub mod fields;
 pub mod output;
 pub mod plot;
 

@@ -84,18 +84,35 @@ const COLOURS: [RGBColor; 5] = [
     RGBColor(255, 127, 14),
 ];
 
-impl Chart {
-    /// Writes `<stem>.png` and `<stem>.svg` into `dir`.
-    pub fn write(&self, dir: &Path, stem: &str) -> Result<(), Box<dyn std::error::Error>> {
-        register_fonts();
-        crate::output::ensure_dir(dir)?;
-        let png = dir.join(format!("{stem}.png"));
-        let svg = dir.join(format!("{stem}.svg"));
-        self.draw(BitMapBackend::new(&png, (900, 600)).into_drawing_area())?;
-        self.draw(SVGBackend::new(&svg, (900, 600)).into_drawing_area())?;
-        Ok(())
+/// A figure that can be drawn on any plotters backend, and so written as PNG and SVG alike.
+pub trait Figure {
+    /// Size in pixels.
+    fn size(&self) -> (u32, u32) {
+        (900, 600)
     }
 
+    /// Draws the figure on `area`.
+    fn draw<DB: DrawingBackend>(
+        &self,
+        area: DrawingArea<DB, Shift>,
+    ) -> Result<(), Box<dyn std::error::Error>>
+    where
+        DB::ErrorType: 'static;
+
+    /// Writes `<stem>.png` and `<stem>.svg` into `dir`.
+    fn write(&self, dir: &Path, stem: &str) -> Result<(), Box<dyn std::error::Error>> {
+        register_fonts();
+        crate::output::ensure_dir(dir)?;
+        let size = self.size();
+        let png = dir.join(format!("{stem}.png"));
+        let svg = dir.join(format!("{stem}.svg"));
+        self.draw(BitMapBackend::new(&png, size).into_drawing_area())?;
+        self.draw(SVGBackend::new(&svg, size).into_drawing_area())?;
+        Ok(())
+    }
+}
+
+impl Chart {
     fn ranges(&self) -> ((f64, f64), (f64, f64)) {
         let (mut x0, mut x1, mut y0, mut y1) = (
             f64::INFINITY,
@@ -118,7 +135,9 @@ impl Chart {
         };
         (pad(x0, x1), pad(y0.min(0.0).max(y0 - (y1 - y0)), y1))
     }
+}
 
+impl Figure for Chart {
     fn draw<DB: DrawingBackend>(
         &self,
         area: DrawingArea<DB, Shift>,

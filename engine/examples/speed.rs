@@ -1,9 +1,10 @@
 //! Collisions per second of the engine on one core: N disks at area density ρ_A in a periodic box,
 //! relaxed for 20 collisions per disk, then timed over 5·10⁶ collisions.
 //!
-//! `cargo run --release -p engine --example speed -- N RHO` (defaults 10000 0.3). The numbers in the
+//! `cargo run --release -p engine --example speed -- N RHO [M]` (defaults 10000 0.3). With `M`, the
+//! timed run also feeds an M × M observation mesh, to show what measuring costs. The numbers in the
 //! book's engine chapter come from this command; the `bench` binary (issue 9) will supersede it.
-use engine::{Free, Simulation, Walls, init};
+use engine::{Free, Mesh, Simulation, Walls, init};
 use rand::SeedableRng;
 
 fn main() {
@@ -16,6 +17,9 @@ fn main() {
         .get(2)
         .map_or(Ok(0.3), |s| s.parse())
         .expect("RHO: a density below 0.9");
+    let mesh: Option<usize> = args
+        .get(3)
+        .map(|s| s.parse().expect("M: a positive integer"));
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
     let (scene, disks) = init::square_box_gas(
         n,
@@ -33,12 +37,19 @@ fn main() {
     sim.run_collisions(20 * n as u64, &mut ());
     let (c0, e0) = (sim.counters(), sim.kinetic_energy());
     let start = std::time::Instant::now();
-    sim.run_collisions(5_000_000, &mut ());
+    match mesh {
+        None => sim.run_collisions(5_000_000, &mut ()),
+        Some(m) => {
+            let mut mesh = Mesh::new([m, m], &mut sim).expect("a valid mesh");
+            sim.run_collisions(5_000_000, &mut mesh);
+            mesh.close_block(&mut sim);
+        }
+    }
     let seconds = start.elapsed().as_secs_f64();
     let c = sim.counters();
     let per = |x: u64, y: u64| (x - y) as f64 / (c.collisions - c0.collisions) as f64;
     println!(
-        "N = {n}, rho_A = {rho}: {:.3} M collisions/s; per collision {:.2} crossings, {:.2} stale; \
+        "N = {n}, rho_A = {rho}, mesh {mesh:?}: {:.3} M collisions/s; per collision {:.2} crossings, {:.2} stale; \
          energy drift {:.1e}; closest pair {:.12} sigma; {:.0} bytes/disk",
         (c.collisions - c0.collisions) as f64 / seconds / 1e6,
         per(c.crossings, c0.crossings),

@@ -17,12 +17,29 @@ pub trait Observer {
     /// start of the flight). Called for every stretch of every trajectory, exactly once.
     fn flight(&mut self, _i: usize, _p: &Particle, _dt: f64) {}
 
-    /// Disks `i` and `j` collided: `r` = r_i − r_j at contact (nearest image), `dp` the impulse on `i`
-    /// (j received −dp).
-    fn collision(&mut self, _i: usize, _j: usize, _r: Vec2, _dp: Vec2) {}
+    /// Two disks exchanged an impulse at contact.
+    fn collision(&mut self, _c: &Contact) {}
 
-    /// Disk `i` hit the wall on `side`, which gave it momentum `dp` and energy `de`.
-    fn wall(&mut self, _i: usize, _side: Side, _dp: Vec2, _de: f64) {}
+    /// Disk `i`, now in the state `p` (on the wall, velocity after the bounce), hit the wall on `side`,
+    /// which gave it momentum `dp` and kinetic energy `de`.
+    fn wall(&mut self, _i: usize, _p: &Particle, _side: Side, _dp: Vec2, _de: f64) {}
+}
+
+/// One collision as an observer sees it: where it happened and what crossed the line of centres.
+#[derive(Clone, Copy, Debug)]
+pub struct Contact {
+    /// The disk that received `dp`.
+    pub i: usize,
+    /// Its partner, which received −`dp`.
+    pub j: usize,
+    /// Centre of `i` at contact.
+    pub ri: Vec2,
+    /// r_i − r_j at contact (nearest periodic image), so the centre of `j` is `ri − r`.
+    pub r: Vec2,
+    /// Impulse on `i`.
+    pub dp: Vec2,
+    /// Kinetic energy gained by `i` (and lost by `j`: the collision is elastic).
+    pub de: f64,
 }
 
 impl Observer for () {}

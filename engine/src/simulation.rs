@@ -8,7 +8,7 @@ use crate::cells::Cells;
 use crate::error::InputError;
 use crate::fel::{Cbt, Event, EventLists, EventQueue, MAX_DISKS, Target};
 use crate::flight::{Flight, Free};
-use crate::observe::Observer;
+use crate::observe::{Contact, Observer};
 use crate::particles::{Particle, Species};
 use crate::prediction::{linear_exit_time, pair_time};
 use crate::vec2::Vec2;
@@ -370,7 +370,16 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.particles[j].v -= (1.0 / mj) * dp;
         self.virial += r.dot(dp);
         self.counters.collisions += 1;
-        obs.collision(i, j, r, dp);
+        // energy gained by i: dp·(v_i + v_i')/2
+        let de = 0.5 * dp.dot(pi.v + self.particles[i].v);
+        obs.collision(&Contact {
+            i,
+            j,
+            ri: pi.r,
+            r,
+            dp,
+            de,
+        });
         for a in [i, j] {
             self.particles[a].counter = self.particles[a].counter.wrapping_add(1);
             self.lists.clear(a);
@@ -402,7 +411,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         tally.momentum += dp;
         tally.energy += de;
         self.counters.wall_hits += 1;
-        obs.wall(i, side, dp, de);
+        obs.wall(i, p, side, dp, de);
         self.lists.clear(i);
         self.predict_all(i, None);
         self.queue.set(i, self.lists.min_time(i));
@@ -627,6 +636,11 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     pub fn state(&self, i: usize) -> (Vec2, Vec2) {
         let p = &self.particles[i];
         self.flight.advance(p.r, p.v, self.now - p.t)
+    }
+
+    /// The species table.
+    pub fn species(&self) -> &[Species] {
+        &self.species
     }
 
     /// Mass and diameter of disk `i`.

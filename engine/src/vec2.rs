@@ -98,3 +98,76 @@ impl SubAssign for Vec2 {
         self.y -= o.y;
     }
 }
+
+/// A 2 × 2 tensor, such as a pressure tensor: `xy` is the flux in direction x of y-momentum.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Tensor2 {
+    /// Row x, column x.
+    pub xx: f64,
+    /// Row x, column y.
+    pub xy: f64,
+    /// Row y, column x.
+    pub yx: f64,
+    /// Row y, column y.
+    pub yy: f64,
+}
+
+impl Tensor2 {
+    /// The outer product a ⊗ b (components a_i b_j).
+    #[inline]
+    pub fn outer(a: Vec2, b: Vec2) -> Self {
+        Tensor2 {
+            xx: a.x * b.x,
+            xy: a.x * b.y,
+            yx: a.y * b.x,
+            yy: a.y * b.y,
+        }
+    }
+
+    /// Trace.
+    pub fn trace(self) -> f64 {
+        self.xx + self.yy
+    }
+
+    /// The tensor applied to a vector: (T·v)_i = Σ_j T_ij v_j.
+    pub fn dot(self, v: Vec2) -> Vec2 {
+        Vec2::new(self.xx * v.x + self.xy * v.y, self.yx * v.x + self.yy * v.y)
+    }
+}
+
+impl Add for Tensor2 {
+    type Output = Tensor2;
+    fn add(self, o: Tensor2) -> Tensor2 {
+        Tensor2 {
+            xx: self.xx + o.xx,
+            xy: self.xy + o.xy,
+            yx: self.yx + o.yx,
+            yy: self.yy + o.yy,
+        }
+    }
+}
+
+impl Sub for Tensor2 {
+    type Output = Tensor2;
+    fn sub(self, o: Tensor2) -> Tensor2 {
+        self + (-1.0) * o
+    }
+}
+
+impl Mul<Tensor2> for f64 {
+    type Output = Tensor2;
+    fn mul(self, t: Tensor2) -> Tensor2 {
+        Tensor2 {
+            xx: self * t.xx,
+            xy: self * t.xy,
+            yx: self * t.yx,
+            yy: self * t.yy,
+        }
+    }
+}
+
+impl AddAssign for Tensor2 {
+    fn add_assign(&mut self, o: Tensor2) {
+        *self = *self + o;
+    }
+}

@@ -1,7 +1,7 @@
 //! Shared set-ups for the cross-crate tests: the same initial state handed to the engine and to the
 //! reference solutions.
 
-use engine::{Disk, Free, Scene, Simulation, Walls, init};
+use engine::{Disk, Flight, Free, Scene, Simulation, Wall, Walls, init};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use solutions::problem_1_4::HardDisks;
@@ -50,4 +50,29 @@ pub fn solution_for(l: f64, disks: &[Disk], periodic: bool) -> HardDisks {
     let r = disks.iter().map(|d| [d.r.x, d.r.y]).collect();
     let v = disks.iter().map(|d| [d.v.x, d.v.y]).collect();
     HardDisks::new(r, v, l, 1.0, periodic)
+}
+
+/// 300 unit disks at random in a 40 × 40 box, periodic sideways, between a `bottom` and a `top` wall,
+/// with Maxwellian velocities at temperature `t0`, under the law of flight `flight`.
+pub fn gas_between_walls<F: Flight>(
+    bottom: Wall,
+    top: Wall,
+    t0: f64,
+    flight: F,
+    seed: u64,
+) -> Simulation<F> {
+    let (n, l) = (300, 40.0);
+    let mut g = rng(seed);
+    let r = init::positions(
+        n,
+        [l, l],
+        [true, false],
+        1.0,
+        init::Placement::Random,
+        &mut g,
+    )
+    .expect("placeable");
+    let disks = init::disks_of_one_species(&r, 1.0, t0, &mut g);
+    let walls = Walls::new(Wall::Periodic, Wall::Periodic, bottom, top);
+    Simulation::new(&Scene::new(l, l, walls), &disks, flight, seed).expect("valid scene")
 }

@@ -1,9 +1,9 @@
 //! A gas between two thermal walls at the same temperature must take that temperature. This fails if
 //! the normal velocity is drawn from |N(0, T)| instead of the flux-weighted Maxwellian (DESIGN.md).
 
-use cross_tests::rng;
+use cross_tests::gas_between_walls;
 use engine::stats::mean_stderr;
-use engine::{Observer, Particle, Scene, Simulation, Wall, Walls, init};
+use engine::{Observer, Particle, Wall};
 
 /// Time integral of the kinetic energy of all disks: exact, since speeds only change at events.
 #[derive(Default)]
@@ -15,27 +15,9 @@ impl Observer for KineticIntegral {
     }
 }
 
-/// 300 disks started at temperature `t0` between a `bottom` and a `top` wall, periodic sideways.
-fn gas_between_walls(bottom: Wall, top: Wall, t0: f64, seed: u64) -> Simulation {
-    let (n, l) = (300, 40.0);
-    let mut g = rng(seed);
-    let r = init::positions(
-        n,
-        [l, l],
-        [true, false],
-        1.0,
-        init::Placement::Random,
-        &mut g,
-    )
-    .unwrap();
-    let disks = init::disks_of_one_species(&r, 1.0, t0, &mut g);
-    let walls = Walls::new(Wall::Periodic, Wall::Periodic, bottom, top);
-    Simulation::new(&Scene::new(l, l, walls), &disks, engine::Free, seed).unwrap()
-}
-
 fn measured_temperature(wall: Wall) -> (f64, f64) {
     // start hot, so that relaxing to T = 1 is something the walls must do
-    let mut sim = gas_between_walls(wall, wall, 2.0, 9);
+    let mut sim = gas_between_walls(wall, wall, 2.0, engine::Free, 9);
     sim.run_collisions(200_000, &mut ());
     let mut blocks = Vec::new();
     for _ in 0..20 {
@@ -72,7 +54,7 @@ fn moving_thermal_walls_exchange_momentum_along_the_wall() {
         temperature: 1.0,
         velocity: 1.0,
     };
-    let mut sim = gas_between_walls(bottom, top, 1.0, 3);
+    let mut sim = gas_between_walls(bottom, top, 1.0, engine::Free, 3);
     sim.run_collisions(300_000, &mut ());
     let tally = sim.wall_tally();
     // a sheared gas: the top wall drags it along +x, the bottom along −x

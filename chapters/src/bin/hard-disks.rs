@@ -11,7 +11,7 @@
 
 use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
-use chapters::plot::{Chart, Series};
+use chapters::plot::{Chart, Figure, Series};
 use clap::Parser;
 use engine::stats::mean_stderr;
 use engine::{
