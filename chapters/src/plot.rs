@@ -13,11 +13,13 @@ pub enum Style {
     Line,
     /// Markers with optional error bars (data).
     Points,
+    /// Single-pixel dots, for dense scatter plots (Poincaré sections, bifurcation diagrams).
+    Dots,
 }
 
 /// One series of a chart.
 pub struct Series {
-    /// Legend label.
+    /// Legend label (an empty label leaves the series out of the legend).
     pub label: String,
     /// (x, y) points.
     pub points: Vec<(f64, f64)>,
@@ -51,6 +53,16 @@ impl Series {
             style: Style::Points,
         }
     }
+
+    /// A dense scatter of dots.
+    pub fn dots(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Series {
+            label: label.into(),
+            points,
+            errors: None,
+            style: Style::Dots,
+        }
+    }
 }
 
 /// A chart: axes with labels (with units) and a legend.
@@ -76,12 +88,18 @@ fn register_fonts() {
     });
 }
 
-const COLOURS: [RGBColor; 5] = [
+/// The ten colours of the "tab10" palette, in order.
+const COLOURS: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
 ];
 
 /// A figure that can be drawn on any plotters backend, and so written as PNG and SVG alike.
@@ -162,18 +180,11 @@ impl Figure for Chart {
             .draw()?;
         for (k, s) in self.series.iter().enumerate() {
             let colour = COLOURS[k % COLOURS.len()];
-            match s.style {
-                Style::Line => {
-                    chart
-                        .draw_series(LineSeries::new(
-                            s.points.iter().copied(),
-                            colour.stroke_width(2),
-                        ))?
-                        .label(&s.label)
-                        .legend(move |(x, y)| {
-                            PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
-                        });
-                }
+            let drawn = match s.style {
+                Style::Line => chart.draw_series(LineSeries::new(
+                    s.points.iter().copied(),
+                    colour.stroke_width(2),
+                ))?,
                 Style::Points => {
                     if let Some(errors) = &s.errors {
                         chart.draw_series(s.points.iter().zip(errors).map(|(&(x, y), &e)| {
@@ -182,18 +193,65 @@ impl Figure for Chart {
                     }
                     chart
                         .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, colour.filled())))?
-                        .label(&s.label)
-                        .legend(move |(x, y)| Circle::new((x + 10, y), 4, colour.filled()));
                 }
+                Style::Dots => {
+                    chart.draw_series(s.points.iter().map(|&p| Pixel::new(p, colour.filled())))?
+                }
+            };
+            if s.label.is_empty() {
+                continue;
             }
+            let style = s.style;
+            drawn.label(&s.label).legend(move |(x, y)| match style {
+                Style::Line => {
+                    PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2)).into_dyn()
+                }
+                _ => Circle::new((x + 10, y), 4, colour.filled()).into_dyn(),
+            });
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 16))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()?;
+        if self.series.iter().any(|s| !s.label.is_empty()) {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 16))
+                .position(SeriesLabelPosition::UpperRight)
+                .draw()?;
+        }
+        area.present()?;
+        Ok(())
+    }
+}
+
+/// Several charts side by side, in rows of `columns`.
+pub struct Panels {
+    /// The charts, row by row.
+    pub charts: Vec<Chart>,
+    /// Charts per row.
+    pub columns: usize,
+}
+
+impl Figure for Panels {
+    fn size(&self) -> (u32, u32) {
+        let rows = self.charts.len().div_ceil(self.columns);
+        (600 * self.columns as u32, 450 * rows as u32)
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        area: DrawingArea<DB, Shift>,
+    ) -> Result<(), Box<dyn std::error::Error>>
+    where
+        DB::ErrorType: 'static,
+    {
+        let rows = self.charts.len().div_ceil(self.columns);
+        for (chart, cell) in self
+            .charts
+            .iter()
+            .zip(area.split_evenly((rows, self.columns)))
+        {
+            chart.draw(cell)?;
+        }
         area.present()?;
         Ok(())
     }

@@ -19,6 +19,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod bouncer;
 pub mod cells;
 pub mod error;
 pub mod fel;
@@ -28,9 +29,11 @@ pub mod mesh;
 pub mod observe;
 pub mod particles;
 pub mod prediction;
+pub mod rods;
 pub mod simulation;
 pub mod stats;
 pub mod theory;
+pub mod two_balls;
 pub mod vec2;
 pub mod walls;
 

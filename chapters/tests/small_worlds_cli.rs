@@ -1,0 +1,105 @@
+//! The `two-balls`, `hard-rods` and `bouncer` binaries as a user runs them: outputs, headline keys,
+//! CSV columns, and one-line errors with exit code 2 that leave nothing behind.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn run(bin: &str, args: &[&str]) -> Output {
+    Command::new(bin).args(args).output().expect("runs")
+}
+
+fn quick(bin: &str, extra: &[&str], dir: &Path) -> serde_json::Value {
+    let mut args = vec!["--quick", "--out", dir.to_str().unwrap()];
+    args.extend(extra);
+    let out = run(bin, &args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+fn header(dir: &Path, file: &str) -> String {
+    let text = std::fs::read_to_string(dir.join(file)).unwrap();
+    text.lines().next().unwrap().to_string()
+}
+
+fn assert_refused(bin: &str, args: &[&str], flag: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("out");
+    let mut all = args.to_vec();
+    all.extend(["--out", out_dir.to_str().unwrap()]);
+    let out = run(bin, &all);
+    assert_eq!(out.status.code(), Some(2), "{args:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
+    assert!(err.contains(flag), "{err} should name {flag}");
+    assert!(!out_dir.exists(), "nothing written for {args:?}");
+}
+
+#[test]
+fn two_balls_conserves_energy_and_writes_its_section() {
+    let bin = env!("CARGO_BIN_EXE_two-balls");
+    let dir = tempfile::tempdir().unwrap();
+    let s = quick(bin, &[], dir.path());
+    assert!(s["results"]["energy_error_max"]["value"].as_f64().unwrap() < 1e-12);
+    assert!(s["run"]["hits_per_second"].as_f64().unwrap() > 0.0);
+    assert!(header(dir.path(), "section.csv").starts_with("ic,x2,v2"));
+    for f in ["section.png", "section.svg", "sections.png", "tradeoff.png"] {
+        assert!(dir.path().join(f).exists(), "{f}");
+    }
+    assert_refused(bin, &["--r", "-1"], "r");
+    assert_refused(bin, &["--ics", "0"], "ics");
+    assert_refused(bin, &["--steps", "2"], "steps");
+}
+
+#[test]
+fn hard_rods_reproduce_the_exact_profile_and_pressure() {
+    let bin = env!("CARGO_BIN_EXE_hard-rods");
+    let dir = tempfile::tempdir().unwrap();
+    let s = quick(bin, &[], dir.path());
+    let p = &s["results"]["pressure"];
+    let (v, e, r) = (
+        p["value"].as_f64().unwrap(),
+        p["stderr"].as_f64().unwrap(),
+        p["reference"].as_f64().unwrap(),
+    );
+    assert!((v - r).abs() < 4.0 * e, "p = {v} ± {e}, exact {r}");
+    assert!(
+        s["results"]["density_chi2_per_dof"]["value"]
+            .as_f64()
+            .unwrap()
+            < 2.0
+    );
+    assert!(header(dir.path(), "density.csv").starts_with("x,density,stderr,exact"));
+    assert!(header(dir.path(), "pair.csv").starts_with("r,density,stderr,exact"));
+    assert_refused(bin, &["--packing", "1.2"], "packing");
+    assert_refused(bin, &["--n", "0"], "n");
+}
+
+#[test]
+fn hard_rods_points_measure_the_kurtosis() {
+    let bin = env!("CARGO_BIN_EXE_hard-rods");
+    let dir = tempfile::tempdir().unwrap();
+    let s = quick(bin, &["--points", "--sizes", "2,10"], dir.path());
+    assert!(s["results"]["kurtosis"]["value"].as_f64().unwrap() > 1.0);
+    assert!(header(dir.path(), "kurtosis.csv").starts_with("n,kurtosis,stderr"));
+    assert_refused(bin, &["--points", "--sizes", "1"], "sizes");
+}
+
+#[test]
+fn bouncer_finds_the_period_one_orbit_and_writes_its_diagram() {
+    let bin = env!("CARGO_BIN_EXE_bouncer");
+    let dir = tempfile::tempdir().unwrap();
+    let s = quick(bin, &["--g-min", "0.9", "--g-max", "1.2"], dir.path());
+    assert!(s["results"]["period_one_error"]["value"].as_f64().unwrap() < 1e-9);
+    assert!(header(dir.path(), "bifurcation.csv").starts_with("G,v_out"));
+    let rows = std::fs::read_to_string(dir.path().join("bifurcation.csv"))
+        .unwrap()
+        .lines()
+        .count();
+    assert!(rows > 10);
+    assert_refused(bin, &["--eta", "1.5"], "eta");
+    assert_refused(bin, &["--g-min", "2", "--g-max", "1"], "g-max");
+}

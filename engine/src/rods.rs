@@ -1,0 +1,416 @@
+//! Problems 1.2 and 2.4: N particles on a segment [0, L] with specular ends. They are hard rods of
+//! length a (elastic, equal masses, so colliding rods exchange velocities), or point particles with the
+//! random-angle rule of Problem 2.4, v₁' = v₂ cos θ + v₁ sin θ, v₂' = v₁ cos θ − v₂ sin θ, θ uniform in
+//! [0, 2π). That rule conserves energy but not momentum, and θ = 0 is the elastic exchange.
+//!
+//! Particles keep their order, so only neighbours can collide. With twenty particles, a scan of the
+//! N + 1 candidate events finds the next one faster than any queue would, so there are no cells and no
+//! tree. Between events every particle moves at constant velocity, and the [`LineAverages`] observer
+//! integrates the local density, the pair density and the velocity moments exactly over each interval:
+//! the interesting events of eq (10) are all the events here.
+//!
+//! [`exact_density`] and [`exact_pair_density`] are the exact finite-N equilibrium results for rods
+//! in a box. The map y_k = x_k − (k − ½)a turns the ordered rods into N points placed uniformly in
+//! [0, L − Na], so rod k's centre is an order statistic of N uniform points, shifted by (k − ½)a.
+
+use crate::error::InputError;
+use rand::{RngExt, SeedableRng};
+use rand_distr::{Distribution, StandardNormal};
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+/// How two particles that meet change velocity.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rule {
+    /// Elastic, equal masses: the velocities are exchanged.
+    Elastic,
+    /// Problem 2.4's rule with θ drawn uniformly in [0, 2π) at each collision.
+    RandomAngle,
+}
+
+/// The next event of the line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LineEvent {
+    /// Particles k and k + 1 meet.
+    Pair(usize),
+    /// The first particle reaches the left end.
+    Left,
+    /// The last particle reaches the right end.
+    Right,
+}
+
+/// N particles on [0, L], ordered by position.
+#[derive(Clone, Debug)]
+pub struct Line {
+    /// Centres, in increasing order.
+    pub x: Vec<f64>,
+    /// Velocities.
+    pub v: Vec<f64>,
+    /// Rod length (0 for points).
+    pub a: f64,
+    /// Length of the box.
+    pub l: f64,
+    /// Collision rule.
+    pub rule: Rule,
+    /// Time.
+    pub t: f64,
+    /// Collisions between particles so far.
+    pub collisions: u64,
+    rng: Xoshiro256PlusPlus,
+}
+
+impl Line {
+    /// `n` particles of length `a` in [0, `l`]: positions drawn from the equilibrium distribution (N
+    /// uniform points in [0, L − Na], sorted, then spread by the rod lengths), velocities Maxwellian at
+    /// temperature `temperature` (unit mass).
+    pub fn new(
+        n: usize,
+        a: f64,
+        l: f64,
+        rule: Rule,
+        temperature: f64,
+        seed: u64,
+    ) -> Result<Self, InputError> {
+        if n == 0 || n > 1_000_000 {
+            return Err(InputError::range("n", n, "1 … 1000000"));
+        }
+        if !(l.is_finite() && l > 0.0) {
+            return Err(InputError::range("l", l, "L > 0"));
+        }
+        if !(a >= 0.0 && n as f64 * a < l) {
+            return Err(InputError::range(
+                "packing",
+                n as f64 * a / l,
+                "0 ≤ N a/L < 1",
+            ));
+        }
+        if !(temperature.is_finite() && temperature > 0.0) {
+            return Err(InputError::range("temperature", temperature, "T > 0"));
+        }
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+        let free = l - n as f64 * a;
+        let mut y: Vec<f64> = (0..n).map(|_| free * rng.random::<f64>()).collect();
+        y.sort_by(f64::total_cmp);
+        let x = y
+            .iter()
+            .enumerate()
+            .map(|(k, y)| y + (k as f64 + 0.5) * a)
+            .collect();
+        let s = temperature.sqrt();
+        let v = (0..n)
+            .map(|_| s * <StandardNormal as Distribution<f64>>::sample(&StandardNormal, &mut rng))
+            .collect();
+        Ok(Line {
+            x,
+            v,
+            a,
+            l,
+            rule,
+            t: 0.0,
+            collisions: 0,
+            rng,
+        })
+    }
+
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.x.len()
+    }
+
+    /// Whether the line is empty (never, once built).
+    pub fn is_empty(&self) -> bool {
+        self.x.is_empty()
+    }
+
+    /// Kinetic energy (unit masses).
+    pub fn kinetic_energy(&self) -> f64 {
+        0.5 * self.v.iter().map(|v| v * v).sum::<f64>()
+    }
+
+    /// Time to the next event, and which.
+    pub fn next_event(&self) -> (f64, LineEvent) {
+        let n = self.len();
+        let half = 0.5 * self.a;
+        let mut best = (f64::INFINITY, LineEvent::Left);
+        if self.v[0] < 0.0 {
+            best = ((half - self.x[0]) / self.v[0], LineEvent::Left);
+        }
+        if self.v[n - 1] > 0.0 {
+            let t = (self.l - half - self.x[n - 1]) / self.v[n - 1];
+            if t < best.0 {
+                best = (t, LineEvent::Right);
+            }
+        }
+        for k in 0..n - 1 {
+            let closing = self.v[k] - self.v[k + 1];
+            if closing > 0.0 {
+                let t = (self.x[k + 1] - self.x[k] - self.a) / closing;
+                if t < best.0 {
+                    best = (t, LineEvent::Pair(k));
+                }
+            }
+        }
+        (best.0.max(0.0), best.1)
+    }
+
+    /// Advances to the next event, reporting the free flight to `obs`, and applies the event. Returns
+    /// the event and, at an end, the momentum the wall gave.
+    pub fn step(&mut self, obs: &mut LineAverages) -> (LineEvent, f64) {
+        let (dt, event) = self.next_event();
+        obs.flight(self, dt);
+        for (x, v) in self.x.iter_mut().zip(&self.v) {
+            *x += v * dt;
+        }
+        self.t += dt;
+        let n = self.len();
+        let mut impulse = 0.0;
+        match event {
+            LineEvent::Left => {
+                self.x[0] = 0.5 * self.a;
+                impulse = -2.0 * self.v[0];
+                self.v[0] = -self.v[0];
+            }
+            LineEvent::Right => {
+                self.x[n - 1] = self.l - 0.5 * self.a;
+                impulse = -2.0 * self.v[n - 1];
+                self.v[n - 1] = -self.v[n - 1];
+            }
+            LineEvent::Pair(k) => {
+                self.x[k + 1] = self.x[k] + self.a;
+                let (v1, v2) = (self.v[k], self.v[k + 1]);
+                let (a, b) = match self.rule {
+                    Rule::Elastic => (v2, v1),
+                    Rule::RandomAngle => {
+                        let theta = std::f64::consts::TAU * self.rng.random::<f64>();
+                        let (s, c) = theta.sin_cos();
+                        (v2 * c + v1 * s, v1 * c - v2 * s)
+                    }
+                };
+                // points that keep approaching pass through each other; since they are identical,
+                // the left one is the slower
+                (self.v[k], self.v[k + 1]) = if self.a == 0.0 && a > b {
+                    (b, a)
+                } else {
+                    (a, b)
+                };
+                self.collisions += 1;
+            }
+        }
+        obs.wall_impulse += impulse.abs();
+        (event, impulse)
+    }
+}
+
+/// Exact time integrals along the line's flights: rod-centre density in bins over [0, L], pair density
+/// in bins of distance up to `r_max`, and the velocity histogram and moments.
+#[derive(Clone, Debug)]
+pub struct LineAverages {
+    /// Bin width of the density histogram.
+    pub density_width: f64,
+    /// Particle-time per density bin.
+    pub density: Vec<f64>,
+    /// Bin width of the pair histogram.
+    pub pair_width: f64,
+    /// Pair-time per distance bin (unordered pairs).
+    pub pair: Vec<f64>,
+    /// Bin width of the velocity histogram, centred on v = 0.
+    pub velocity_width: f64,
+    /// Particle-time per velocity bin; velocities beyond the range are in `velocity_outside`.
+    pub velocity: Vec<f64>,
+    /// Particle-time outside the velocity histogram.
+    pub velocity_outside: f64,
+    /// ∫ Σ v⁰, v², v⁴ dt.
+    pub moments: [f64; 3],
+    /// Total time.
+    pub time: f64,
+    /// Σ |impulse| given by the two ends.
+    pub wall_impulse: f64,
+}
+
+impl LineAverages {
+    /// Empty averages: `density_bins` over [0, L], `pair_bins` over [0, r_max], `velocity_bins` over
+    /// [−v_max, v_max].
+    pub fn new(
+        l: f64,
+        density_bins: usize,
+        r_max: f64,
+        pair_bins: usize,
+        v_max: f64,
+        velocity_bins: usize,
+    ) -> Self {
+        LineAverages {
+            density_width: l / density_bins as f64,
+            density: vec![0.0; density_bins],
+            pair_width: r_max / pair_bins as f64,
+            pair: vec![0.0; pair_bins],
+            velocity_width: 2.0 * v_max / velocity_bins as f64,
+            velocity: vec![0.0; velocity_bins],
+            velocity_outside: 0.0,
+            moments: [0.0; 3],
+            time: 0.0,
+            wall_impulse: 0.0,
+        }
+    }
+
+    /// Adds the flight of every particle over the next `dt`.
+    fn flight(&mut self, line: &Line, dt: f64) {
+        if dt <= 0.0 {
+            return;
+        }
+        self.time += dt;
+        let n = line.len();
+        let r_max = self.pair_width * self.pair.len() as f64;
+        for i in 0..n {
+            let (x, v) = (line.x[i], line.v[i]);
+            spread(&mut self.density, self.density_width, x, x + v * dt, dt);
+            // the order holds during the flight: once a partner stays beyond r_max, so do the rest
+            let partners = if self.pair.is_empty() {
+                i + 1..i + 1
+            } else {
+                i + 1..n
+            };
+            for j in partners {
+                let d0 = line.x[j] - x;
+                let d1 = d0 + (line.v[j] - v) * dt;
+                if d0.min(d1) >= r_max {
+                    break;
+                }
+                spread(&mut self.pair, self.pair_width, d0, d1, dt);
+            }
+            let k = ((v + 0.5 * self.velocity_width * self.velocity.len() as f64)
+                / self.velocity_width)
+                .floor();
+            match (k >= 0.0)
+                .then(|| self.velocity.get_mut(k as usize))
+                .flatten()
+            {
+                Some(b) => *b += dt,
+                None => self.velocity_outside += dt,
+            }
+            let v2 = v * v;
+            self.moments[0] += dt;
+            self.moments[1] += v2 * dt;
+            self.moments[2] += v2 * v2 * dt;
+        }
+    }
+
+    /// Kurtosis ⟨v⁴⟩/⟨v²⟩² of the time-weighted velocity distribution (3 for a Gaussian).
+    pub fn kurtosis(&self) -> f64 {
+        let [m0, m2, m4] = self.moments;
+        m4 * m0 / (m2 * m2)
+    }
+
+    /// Force on each end (the 1D pressure): half the impulse the two ends gave per unit time.
+    pub fn pressure(&self) -> f64 {
+        0.5 * self.wall_impulse / self.time
+    }
+}
+
+/// Spreads a time `dt` spent moving uniformly from `a` to `b` over the bins of `hist` (width `w`,
+/// starting at 0), each bin getting the time spent in it. Parts outside the histogram are dropped.
+fn spread(hist: &mut [f64], w: f64, a: f64, b: f64, dt: f64) {
+    let (lo, hi) = (a.min(b), a.max(b));
+    let n = hist.len();
+    if hi <= lo {
+        let k = (lo / w).floor();
+        if k >= 0.0 && (k as usize) < n {
+            hist[k as usize] += dt;
+        }
+        return;
+    }
+    let rate = dt / (hi - lo);
+    let first = (lo / w).floor().max(0.0) as usize;
+    let last = ((hi / w).floor() as usize).min(n.saturating_sub(1));
+    for (k, bin) in hist.iter_mut().enumerate().take(last + 1).skip(first) {
+        let (b0, b1) = (k as f64 * w, (k + 1) as f64 * w);
+        let overlap = hi.min(b1) - lo.max(b0);
+        if overlap > 0.0 {
+            *bin += overlap * rate;
+        }
+    }
+}
+
+/// ln k! for k = 0..=n.
+fn ln_factorials(n: usize) -> Vec<f64> {
+    let mut f = vec![0.0; n + 1];
+    for k in 1..=n {
+        f[k] = f[k - 1] + (k as f64).ln();
+    }
+    f
+}
+
+/// P(Y₍ₖ₎ ≤ p) for the k-th smallest of n uniform points in [0, 1]: the probability that at least k
+/// of them fall below p, Σ_{j ≥ k} C(n, j) pʲ (1 − p)ⁿ⁻ʲ.
+fn order_statistic_cdf(lnf: &[f64], n: usize, k: usize, p: f64) -> f64 {
+    if p <= 0.0 {
+        return 0.0;
+    }
+    if p >= 1.0 {
+        return 1.0;
+    }
+    let (lp, lq) = (p.ln(), (1.0 - p).ln());
+    (k..=n)
+        .map(|j| (lnf[n] - lnf[j] - lnf[n - j] + j as f64 * lp + (n - j) as f64 * lq).exp())
+        .sum::<f64>()
+        .min(1.0)
+}
+
+/// The exact equilibrium density of rod centres (per unit length), averaged over `bins` equal bins of
+/// [0, L], for `n` rods of length `a`.
+pub fn exact_density(n: usize, a: f64, l: f64, bins: usize) -> Vec<f64> {
+    let lnf = ln_factorials(n);
+    let free = l - n as f64 * a;
+    let w = l / bins as f64;
+    let cdf = |x: f64| -> f64 {
+        (1..=n)
+            .map(|k| order_statistic_cdf(&lnf, n, k, (x - (k as f64 - 0.5) * a) / free))
+            .sum()
+    };
+    (0..bins)
+        .map(|b| (cdf((b + 1) as f64 * w) - cdf(b as f64 * w)) / w)
+        .collect()
+}
+
+/// The exact equilibrium pair density at distance r, (1/N) Σ_{pairs} ⟨δ(r − |x_i − x_j|)⟩, averaged
+/// over `bins` equal bins of [0, r_max]. Rods k and k + m are m a plus the sum of m gaps apart, and
+/// that sum is distributed as the m-th smallest of N uniform points.
+pub fn exact_pair_density(n: usize, a: f64, l: f64, r_max: f64, bins: usize) -> Vec<f64> {
+    let lnf = ln_factorials(n);
+    let free = l - n as f64 * a;
+    let w = r_max / bins as f64;
+    let cdf = |r: f64| -> f64 {
+        (1..n)
+            .map(|m| (n - m) as f64 * order_statistic_cdf(&lnf, n, m, (r - m as f64 * a) / free))
+            .sum::<f64>()
+            / n as f64
+    };
+    (0..bins)
+        .map(|b| (cdf((b + 1) as f64 * w) - cdf(b as f64 * w)) / w)
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spreading_a_flight_keeps_its_time() {
+        let mut h = vec![0.0; 10];
+        spread(&mut h, 1.0, 2.5, 5.0, 1.0);
+        assert!((h.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+        assert!((h[2] - 0.2).abs() < 1e-15 && (h[3] - 0.4).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_exact_density_integrates_to_n() {
+        let (n, a, l) = (20, 0.75, 20.0);
+        let d = exact_density(n, a, l, 100);
+        let total: f64 = d.iter().map(|x| x * l / 100.0).sum();
+        assert!((total - n as f64).abs() < 1e-9, "{total}");
+    }
+
+    #[test]
+    fn an_overpacked_line_is_refused() {
+        assert!(Line::new(20, 1.0, 20.0, Rule::Elastic, 1.0, 1).is_err());
+        assert!(Line::new(0, 0.5, 20.0, Rule::Elastic, 1.0, 1).is_err());
+    }
+}
