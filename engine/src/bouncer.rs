@@ -147,6 +147,7 @@ impl Bouncer {
         self.height_rate(dt) - self.a * (self.phi0 + dt).sin()
     }
 
+    // ANCHOR: impact
     /// The earliest impact after `start`: conservative advancement on parabolic lower bounds.
     fn impact_after(&mut self, start: f64) -> f64 {
         let m = 1.0 + self.a;
@@ -166,6 +167,8 @@ impl Bouncer {
             d += step;
         }
     }
+
+    // ANCHOR_END: impact
 
     /// Moves the clock to `dt` after the last event, with the ball on the floor at relative speed `w`.
     fn restart(&mut self, dt: f64, w: f64) {

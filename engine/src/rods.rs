@@ -3,17 +3,20 @@
 //! random-angle rule of Problem 2.4, v₁' = v₂ cos θ + v₁ sin θ, v₂' = v₁ cos θ − v₂ sin θ, θ uniform in
 //! [0, 2π). That rule conserves energy but not momentum, and θ = 0 is the elastic exchange.
 //!
-//! Particles keep their order, so only neighbours can collide. With twenty particles, a scan of the
-//! N + 1 candidate events finds the next one faster than any queue would, so there are no cells and no
-//! tree. Between events every particle moves at constant velocity, and the [`LineAverages`] observer
-//! integrates the local density, the pair density and the velocity moments exactly over each interval:
-//! the interesting events of eq (10) are all the events here.
+//! Particles keep their order, so only neighbours can collide: the N − 1 neighbour pairs and the two
+//! ends are the leaves of a complete binary tree (the engine's [`Cbt`]), and a collision changes three
+//! leaves. Particles are updated lazily, as in the engine. Between its velocity changes a particle
+//! moves at constant velocity, and [`LineAverages`] integrates each such stretch exactly when it ends:
+//! the local density, the pair density (each pair's stretch runs between changes of either partner)
+//! and the velocity moments. These are the interesting events of eq (10), and a collision costs
+//! O(log N) whatever N is.
 //!
 //! [`exact_density`] and [`exact_pair_density`] are the exact finite-N equilibrium results for rods
 //! in a box. The map y_k = x_k − (k − ½)a turns the ordered rods into N points placed uniformly in
 //! [0, L − Na], so rod k's centre is an order statistic of N uniform points, shifted by (k − ½)a.
 
 use crate::error::InputError;
+use crate::fel::{Cbt, EventQueue};
 use rand::{RngExt, SeedableRng};
 use rand_distr::{Distribution, StandardNormal};
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -38,13 +41,16 @@ pub enum LineEvent {
     Right,
 }
 
-/// N particles on [0, L], ordered by position.
+/// N particles on [0, L], ordered by position, updated lazily: particle i's position `x[i]` holds at
+/// its own time `since[i]`, the last change of its velocity.
 #[derive(Clone, Debug)]
 pub struct Line {
-    /// Centres, in increasing order.
+    /// Centres at the times `since`, in increasing order.
     pub x: Vec<f64>,
     /// Velocities.
     pub v: Vec<f64>,
+    /// When each particle's velocity last changed.
+    pub since: Vec<f64>,
     /// Rod length (0 for points).
     pub a: f64,
     /// Length of the box.
@@ -55,6 +61,8 @@ pub struct Line {
     pub t: f64,
     /// Collisions between particles so far.
     pub collisions: u64,
+    /// Leaves 0 … N − 2: the pairs (k, k + 1); leaf N − 1: the left end; leaf N: the right end.
+    queue: Cbt,
     rng: Xoshiro256PlusPlus,
 }
 
@@ -70,8 +78,8 @@ impl Line {
         temperature: f64,
         seed: u64,
     ) -> Result<Self, InputError> {
-        if n == 0 || n > 1_000_000 {
-            return Err(InputError::range("n", n, "1 … 1000000"));
+        if n == 0 || n > 10_000_000 {
+            return Err(InputError::range("n", n, "1 … 10000000"));
         }
         if !(l.is_finite() && l > 0.0) {
             return Err(InputError::range("l", l, "L > 0"));
@@ -99,16 +107,36 @@ impl Line {
         let v = (0..n)
             .map(|_| s * <StandardNormal as Distribution<f64>>::sample(&StandardNormal, &mut rng))
             .collect();
-        Ok(Line {
+        let mut line = Line {
             x,
             v,
+            since: vec![0.0; n],
             a,
             l,
             rule,
             t: 0.0,
             collisions: 0,
+            queue: Cbt::with_leaves(n + 1),
             rng,
-        })
+        };
+        line.predict_all();
+        Ok(line)
+    }
+
+    /// Replaces the velocities (at the present time) and predicts again.
+    pub fn set_velocities(&mut self, v: &[f64]) {
+        for i in 0..self.len() {
+            self.x[i] = self.position(i);
+            self.since[i] = self.t;
+        }
+        self.v.copy_from_slice(v);
+        self.predict_all();
+    }
+
+    fn predict_all(&mut self) {
+        for k in 0..self.len() + 1 {
+            self.predict(k);
+        }
     }
 
     /// Number of particles.
@@ -121,60 +149,100 @@ impl Line {
         self.x.is_empty()
     }
 
+    /// Position of particle `i` now.
+    #[inline]
+    pub fn position(&self, i: usize) -> f64 {
+        self.position_at(i, self.t)
+    }
+
+    #[inline]
+    fn position_at(&self, i: usize, t: f64) -> f64 {
+        self.x[i] + self.v[i] * (t - self.since[i])
+    }
+
     /// Kinetic energy (unit masses).
     pub fn kinetic_energy(&self) -> f64 {
         0.5 * self.v.iter().map(|v| v * v).sum::<f64>()
     }
 
-    /// Time to the next event, and which.
-    pub fn next_event(&self) -> (f64, LineEvent) {
+    /// Predicts the event of `leaf` (a pair, or an end) from the present state.
+    fn predict(&mut self, leaf: usize) {
         let n = self.len();
         let half = 0.5 * self.a;
-        let mut best = (f64::INFINITY, LineEvent::Left);
-        if self.v[0] < 0.0 {
-            best = ((half - self.x[0]) / self.v[0], LineEvent::Left);
-        }
-        if self.v[n - 1] > 0.0 {
-            let t = (self.l - half - self.x[n - 1]) / self.v[n - 1];
-            if t < best.0 {
-                best = (t, LineEvent::Right);
-            }
-        }
-        for k in 0..n - 1 {
-            let closing = self.v[k] - self.v[k + 1];
+        let dt = if leaf + 1 < n {
+            let closing = self.v[leaf] - self.v[leaf + 1];
+            let gap = self.position(leaf + 1) - self.position(leaf) - self.a;
             if closing > 0.0 {
-                let t = (self.x[k + 1] - self.x[k] - self.a) / closing;
-                if t < best.0 {
-                    best = (t, LineEvent::Pair(k));
-                }
+                gap.max(0.0) / closing
+            } else {
+                f64::INFINITY
             }
-        }
-        (best.0.max(0.0), best.1)
+        } else if leaf + 1 == n {
+            if self.v[0] < 0.0 {
+                ((half - self.position(0)) / self.v[0]).max(0.0)
+            } else {
+                f64::INFINITY
+            }
+        } else if self.v[n - 1] > 0.0 {
+            ((self.l - half - self.position(n - 1)) / self.v[n - 1]).max(0.0)
+        } else {
+            f64::INFINITY
+        };
+        self.queue.set(leaf, self.t + dt);
     }
 
-    /// Advances to the next event, reporting the free flight to `obs`, and applies the event. Returns
+    /// Time to the next event, and which.
+    pub fn next_event(&mut self) -> (f64, LineEvent) {
+        let n = self.len();
+        let (leaf, time) = self.queue.peek();
+        let event = if leaf + 1 < n {
+            LineEvent::Pair(leaf)
+        } else if leaf + 1 == n {
+            LineEvent::Left
+        } else {
+            LineEvent::Right
+        };
+        (time - self.t, event)
+    }
+
+    /// Ends the stretch of constant velocity of particle `i` at the present time.
+    fn close(&mut self, i: usize, obs: &mut LineAverages) {
+        obs.stretch(self, i);
+        self.x[i] = self.position(i);
+        self.since[i] = self.t;
+    }
+
+    /// Advances to the next event and applies it, reporting the stretches that end to `obs`. Returns
     /// the event and, at an end, the momentum the wall gave.
     pub fn step(&mut self, obs: &mut LineAverages) -> (LineEvent, f64) {
         let (dt, event) = self.next_event();
-        obs.flight(self, dt);
-        for (x, v) in self.x.iter_mut().zip(&self.v) {
-            *x += v * dt;
-        }
         self.t += dt;
         let n = self.len();
         let mut impulse = 0.0;
         match event {
             LineEvent::Left => {
+                self.close(0, obs);
                 self.x[0] = 0.5 * self.a;
                 impulse = -2.0 * self.v[0];
                 self.v[0] = -self.v[0];
+                if n >= 2 {
+                    self.predict(0);
+                }
+                self.predict(n - 1);
             }
             LineEvent::Right => {
+                self.close(n - 1, obs);
                 self.x[n - 1] = self.l - 0.5 * self.a;
                 impulse = -2.0 * self.v[n - 1];
                 self.v[n - 1] = -self.v[n - 1];
+                if n >= 2 {
+                    self.predict(n - 2);
+                }
+                self.predict(n);
             }
             LineEvent::Pair(k) => {
+                self.close(k, obs);
+                self.close(k + 1, obs);
                 self.x[k + 1] = self.x[k] + self.a;
                 let (v1, v2) = (self.v[k], self.v[k + 1]);
                 let (a, b) = match self.rule {
@@ -193,15 +261,38 @@ impl Line {
                     (a, b)
                 };
                 self.collisions += 1;
+                for leaf in k.saturating_sub(1)..=(k + 1).min(n - 2) {
+                    self.predict(leaf);
+                }
+                if k == 0 {
+                    self.predict(n - 1);
+                }
+                if k + 2 == n {
+                    self.predict(n);
+                }
             }
+        }
+        if n == 1 {
+            // one particle: each end's event depends on the other's bounce
+            self.predict(0);
+            self.predict(1);
         }
         obs.wall_impulse += impulse.abs();
         (event, impulse)
     }
+
+    /// Closes every stretch at the present time and the averaging period of `obs` with it.
+    pub fn finish(&mut self, obs: &mut LineAverages) {
+        for i in 0..self.len() {
+            self.close(i, obs);
+        }
+        obs.time = self.t - obs.start;
+    }
 }
 
-/// Exact time integrals along the line's flights: rod-centre density in bins over [0, L], pair density
-/// in bins of distance up to `r_max`, and the velocity histogram and moments.
+/// Exact time integrals along the line's stretches of constant velocity: rod-centre density in bins
+/// over [0, L], pair density in bins of distance up to `r_max`, and the velocity histogram and
+/// moments. Each stretch is added when it ends; [`Line::finish`] closes the open ones.
 #[derive(Clone, Debug)]
 pub struct LineAverages {
     /// Bin width of the density histogram.
@@ -215,83 +306,103 @@ pub struct LineAverages {
     /// Bin width of the velocity histogram, centred on v = 0.
     pub velocity_width: f64,
     /// Particle-time per velocity bin; velocities beyond the range are in `velocity_outside`.
-    pub velocity: Vec<f64>,
-    /// Particle-time outside the velocity histogram.
     pub velocity_outside: f64,
+    /// Particle-time per velocity bin.
+    pub velocity: Vec<f64>,
     /// ∫ Σ v⁰, v², v⁴ dt.
     pub moments: [f64; 3],
-    /// Total time.
+    /// When the averaging began.
+    pub start: f64,
+    /// Length of the averaging period (set by [`Line::finish`]).
     pub time: f64,
     /// Σ |impulse| given by the two ends.
     pub wall_impulse: f64,
 }
 
 impl LineAverages {
-    /// Empty averages: `density_bins` over [0, L], `pair_bins` over [0, r_max], `velocity_bins` over
-    /// [−v_max, v_max].
-    pub fn new(
-        l: f64,
+    /// Empty averages for `line` from its present time: `density_bins` over [0, L], `pair_bins` over
+    /// [0, r_max] (none if 0), `velocity_bins` over [−v_max, v_max]. Closes the line's open stretches
+    /// first, so that only what follows is counted.
+    pub fn begin(
+        line: &mut Line,
         density_bins: usize,
         r_max: f64,
         pair_bins: usize,
         v_max: f64,
         velocity_bins: usize,
     ) -> Self {
-        LineAverages {
-            density_width: l / density_bins as f64,
+        let mut avg = LineAverages {
+            density_width: line.l / density_bins as f64,
             density: vec![0.0; density_bins],
-            pair_width: r_max / pair_bins as f64,
+            pair_width: if pair_bins > 0 {
+                r_max / pair_bins as f64
+            } else {
+                0.0
+            },
             pair: vec![0.0; pair_bins],
             velocity_width: 2.0 * v_max / velocity_bins as f64,
             velocity: vec![0.0; velocity_bins],
             velocity_outside: 0.0,
             moments: [0.0; 3],
+            start: line.t,
             time: 0.0,
             wall_impulse: 0.0,
-        }
+        };
+        let mut discard = avg.clone();
+        line.finish(&mut discard);
+        avg.start = line.t;
+        avg
     }
 
-    /// Adds the flight of every particle over the next `dt`.
-    fn flight(&mut self, line: &Line, dt: f64) {
+    // ANCHOR: stretch
+    /// Adds particle `i`'s stretch from `line.since[i]` to `line.t`, and the stretches of its pairs
+    /// since either partner last changed.
+    fn stretch(&mut self, line: &Line, i: usize) {
+        let (t0, t) = (line.since[i], line.t);
+        let dt = t - t0;
         if dt <= 0.0 {
             return;
         }
-        self.time += dt;
-        let n = line.len();
-        let r_max = self.pair_width * self.pair.len() as f64;
-        for i in 0..n {
-            let (x, v) = (line.x[i], line.v[i]);
-            spread(&mut self.density, self.density_width, x, x + v * dt, dt);
-            // the order holds during the flight: once a partner stays beyond r_max, so do the rest
-            let partners = if self.pair.is_empty() {
-                i + 1..i + 1
-            } else {
-                i + 1..n
-            };
-            for j in partners {
-                let d0 = line.x[j] - x;
-                let d1 = d0 + (line.v[j] - v) * dt;
-                if d0.min(d1) >= r_max {
-                    break;
+        let v = line.v[i];
+        let (x0, x1) = (line.x[i], line.position_at(i, t));
+        spread(&mut self.density, self.density_width, x0, x1, dt);
+        if !self.pair.is_empty() {
+            let r_max = self.pair_width * self.pair.len() as f64;
+            // the order holds: once a partner stays beyond r_max, so do the ones past it
+            let mut side = |partners: &mut dyn Iterator<Item = usize>| {
+                for j in partners {
+                    let s = t0.max(line.since[j]);
+                    if s >= t {
+                        continue;
+                    }
+                    let d0 = (line.position_at(j, s) - line.position_at(i, s)).abs();
+                    let d1 = (line.position_at(j, t) - x1).abs();
+                    if d0.min(d1) >= r_max {
+                        break;
+                    }
+                    spread(&mut self.pair, self.pair_width, d0, d1, t - s);
                 }
-                spread(&mut self.pair, self.pair_width, d0, d1, dt);
-            }
-            let k = ((v + 0.5 * self.velocity_width * self.velocity.len() as f64)
-                / self.velocity_width)
-                .floor();
-            match (k >= 0.0)
-                .then(|| self.velocity.get_mut(k as usize))
-                .flatten()
-            {
-                Some(b) => *b += dt,
-                None => self.velocity_outside += dt,
-            }
-            let v2 = v * v;
-            self.moments[0] += dt;
-            self.moments[1] += v2 * dt;
-            self.moments[2] += v2 * v2 * dt;
+            };
+            side(&mut (i + 1..line.len()));
+            side(&mut (0..i).rev());
         }
+        let k = ((v + 0.5 * self.velocity_width * self.velocity.len() as f64)
+            / self.velocity_width)
+            .floor();
+        match (k >= 0.0)
+            .then(|| self.velocity.get_mut(k as usize))
+            .flatten()
+        {
+            Some(b) => *b += dt,
+            None => self.velocity_outside += dt,
+        }
+        let v2 = v * v;
+        self.moments[0] += dt;
+        self.moments[1] += v2 * dt;
+        self.moments[2] += v2 * v2 * dt;
     }
+
+    // ANCHOR_END: stretch
 
     /// Kurtosis ⟨v⁴⟩/⟨v²⟩² of the time-weighted velocity distribution (3 for a Gaussian).
     pub fn kurtosis(&self) -> f64 {

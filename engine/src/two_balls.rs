@@ -86,6 +86,7 @@ impl TwoBalls {
         0.5 * self.v[0] * self.v[0] + 0.5 * self.r * self.v[1] * self.v[1] + self.r * self.x[1]
     }
 
+    // ANCHOR: next_event
     /// Time to the next event, and which.
     pub fn next_event(&self) -> (f64, Event) {
         let floor = fall_time(self.x[0], self.v[0], 1.0);
@@ -97,6 +98,8 @@ impl TwoBalls {
             (floor, Event::Floor)
         }
     }
+
+    // ANCHOR_END: next_event
 
     /// Moves both balls by `dt` along their parabolas.
     fn fly(&mut self, dt: f64) {

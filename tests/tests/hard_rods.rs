@@ -15,7 +15,7 @@ fn rods_follow_the_same_events_as_the_straightforward_program() {
         l: line.l,
         t: 0.0,
     };
-    let mut avg = LineAverages::new(line.l, 10, 0.0, 0, 5.0, 10);
+    let mut avg = LineAverages::begin(&mut line, 10, 0.0, 0, 5.0, 10);
     for k in 0..2_000 {
         line.step(&mut avg);
         rods.step();
@@ -40,11 +40,12 @@ fn rod_blocks(blocks: usize, per_block: u64) -> (Line, Vec<LineAverages>) {
     let mut line = Line::new(20, 1.0, 20.0 / 0.75, Rule::Elastic, 1.0, 2).unwrap();
     let out = (0..blocks)
         .map(|_| {
-            let mut avg = LineAverages::new(line.l, 100, 4.0, 40, 5.0, 10);
+            let mut avg = LineAverages::begin(&mut line, 100, 4.0, 40, 5.0, 10);
             let target = line.collisions + per_block;
             while line.collisions < target {
                 line.step(&mut avg);
             }
+            line.finish(&mut avg);
             avg
         })
         .collect();
@@ -122,21 +123,20 @@ fn the_straightforward_sampled_density_agrees_with_the_exact_profile() {
 fn random_angle_points_conserve_energy_and_two_share_a_circle() {
     let mut line = Line::new(2, 0.0, 2.0, Rule::RandomAngle, 1.0, 4).unwrap();
     let e0 = line.kinetic_energy();
-    let mut avg = LineAverages::new(2.0, 10, 0.0, 0, 6.0, 60);
     let mut kurt = Vec::new();
+    let mut pairs = 0;
     for _ in 0..20 {
-        let mut block = LineAverages::new(2.0, 10, 0.0, 0, 6.0, 60);
+        let mut block = LineAverages::begin(&mut line, 10, 0.0, 0, 6.0, 60);
         let target = line.collisions + 5_000;
         while line.collisions < target {
-            let (event, _) = line.step(&mut block);
-            assert!(matches!(
-                event,
-                LineEvent::Pair(_) | LineEvent::Left | LineEvent::Right
-            ));
+            if let (LineEvent::Pair(_), _) = line.step(&mut block) {
+                pairs += 1;
+            }
         }
+        line.finish(&mut block);
         kurt.push(block.kurtosis());
-        avg.time += block.time;
     }
+    assert_eq!(pairs, 100_000);
     assert!((line.kinetic_energy() - e0).abs() < 1e-12 * e0);
     // two velocities on a circle, uniformly in angle: ⟨cos⁴⟩/⟨cos²⟩² = 3/2
     let (k, s) = mean_stderr(&kurt);
@@ -155,11 +155,12 @@ fn engine_and_straightforward_points_measure_the_same_kurtosis() {
     };
     let mut kurt = Vec::new();
     for _ in 0..20 {
-        let mut block = LineAverages::new(line.l, 10, 0.0, 0, 6.0, 60);
+        let mut block = LineAverages::begin(&mut line, 10, 0.0, 0, 6.0, 60);
         let target = line.collisions + 20_000;
         while line.collisions < target {
             line.step(&mut block);
         }
+        line.finish(&mut block);
         kurt.push(block.kurtosis());
     }
     let (k, s) = mean_stderr(&kurt);

@@ -44,7 +44,11 @@ struct Args {
     #[arg(long)]
     points: bool,
     /// Sizes N of the --points study (comma separated).
-    #[arg(long, default_value = "2,3,5,10,30,100,300", value_delimiter = ',')]
+    #[arg(
+        long,
+        default_value = "2,3,5,10,30,100,300,1000,3000",
+        value_delimiter = ','
+    )]
     sizes: Vec<usize>,
     /// Seed of the initial state (and of the angles).
     #[arg(long, default_value_t = 1)]
@@ -67,8 +71,8 @@ fn measure(line: &mut Line, collisions: u64, blocks: usize, pair_range: f64) -> 
     let per_block = collisions / blocks as u64;
     (0..blocks)
         .map(|_| {
-            let mut avg = LineAverages::new(
-                line.l,
+            let mut avg = LineAverages::begin(
+                line,
                 DENSITY_BINS,
                 pair_range,
                 if pair_range > 0.0 { PAIR_BINS } else { 0 },
@@ -79,6 +83,7 @@ fn measure(line: &mut Line, collisions: u64, blocks: usize, pair_range: f64) -> 
             while line.collisions < target {
                 line.step(&mut avg);
             }
+            line.finish(&mut avg);
             avg
         })
         .collect()
@@ -312,7 +317,7 @@ struct Size {
 }
 
 fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let per_particle = if args.quick { 400 } else { 4_000 };
+    let per_particle = if args.quick { 400 } else { 20_000 };
     let sizes: Vec<Size> = args
         .sizes
         .par_iter()
@@ -327,9 +332,10 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                 args.seed,
             ));
             // start far from Maxwell: every speed equal (kurtosis 1), momentum zero
-            for (k, v) in line.v.iter_mut().enumerate() {
-                *v = if k % 2 == 0 { 1.0 } else { -1.0 };
-            }
+            let equal: Vec<f64> = (0..n)
+                .map(|k| if k % 2 == 0 { 1.0 } else { -1.0 })
+                .collect();
+            line.set_velocities(&equal);
             let clock = Instant::now();
             measure(&mut line, 100 * n as u64, 2, 0.0);
             let blocks = measure(&mut line, collisions, args.blocks, 0.0);
@@ -414,22 +420,23 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     }
     .write(&args.out, "velocity")?;
     let logn = |n: f64| n.log10();
+    // against the energy sphere, where the differences are visible at large N
     Chart {
-        title: "Kurtosis ⟨v⁴⟩/⟨v²⟩² against N".into(),
+        title: "Kurtosis ⟨v⁴⟩/⟨v²⟩² minus its energy-sphere value 3N/(N+2)".into(),
         x_label: "log₁₀ N".into(),
-        y_label: "kurtosis".into(),
+        y_label: "κ − 3N/(N+2)".into(),
         series: vec![
             Series::line(
-                "Maxwell: 3",
-                krows.iter().map(|r| (logn(r[0]), 3.0)).collect(),
+                "Maxwell: 3 − 3N/(N+2) = 6/(N+2)",
+                krows.iter().map(|r| (logn(r[0]), 3.0 - r[4])).collect(),
             ),
             Series::line(
-                "uniform on the energy sphere: 3N/(N+2)",
-                krows.iter().map(|r| (logn(r[0]), r[4])).collect(),
+                "uniform on the energy sphere: 0",
+                krows.iter().map(|r| (logn(r[0]), 0.0)).collect(),
             ),
             Series::data(
                 "measured",
-                krows.iter().map(|r| (logn(r[0]), r[1])).collect(),
+                krows.iter().map(|r| (logn(r[0]), r[1] - r[4])).collect(),
                 Some(krows.iter().map(|r| r[2]).collect()),
             ),
         ],
