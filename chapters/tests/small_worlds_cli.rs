@@ -103,3 +103,27 @@ fn bouncer_finds_the_period_one_orbit_and_writes_its_diagram() {
     assert_refused(bin, &["--eta", "1.5"], "eta");
     assert_refused(bin, &["--g-min", "2", "--g-max", "1"], "g-max");
 }
+
+#[test]
+fn maxwellization_measures_both_rates_and_h() {
+    let bin = env!("CARGO_BIN_EXE_maxwellization");
+    let dir = tempfile::tempdir().unwrap();
+    let s = quick(bin, &[], dir.path());
+    for key in [
+        "fourth_moment_rate",
+        "fourth_moment_rate_hard_disk",
+        "fourth_moment_rate_isotropic",
+    ] {
+        let r = &s["results"][key];
+        let (v, e, t) = (
+            r["value"].as_f64().unwrap(),
+            r["stderr"].as_f64().unwrap(),
+            r["reference"].as_f64().unwrap(),
+        );
+        assert!((v - t).abs() < 5.0 * e, "{key}: {v} ± {e} vs {t}");
+    }
+    assert!(header(dir.path(), "H.csv").starts_with("collisions_per_particle,H"));
+    assert!(s["run"]["collisions_per_second_per_core"].as_f64().unwrap() > 1e6);
+    assert_refused(bin, &["--n", "10"], "n");
+    assert_refused(bin, &["--rule", "sticky"], "rule");
+}

@@ -25,6 +25,7 @@ pub mod error;
 pub mod fel;
 pub mod flight;
 pub mod init;
+pub mod maxwellization;
 pub mod mesh;
 pub mod observe;
 pub mod particles;

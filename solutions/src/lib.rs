@@ -6,4 +6,5 @@ pub mod problem_1_1;
 pub mod problem_1_2;
 pub mod problem_1_3;
 pub mod problem_1_4;
+pub mod problem_2_1;
 pub mod problem_2_4;
