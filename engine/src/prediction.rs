@@ -38,6 +38,36 @@ pub fn pair_time(r: Vec2, v: Vec2, sigma: f64) -> Option<f64> {
     Some((gap / (-b + delta.sqrt())).max(0.0))
 }
 
+/// Time until two disks at separation `r` with relative velocity `v`, closer than `radius`, reach
+/// the distance `radius` going apart (leaving a well).
+///
+/// The positive root of v²t² + 2bt + (r² − R²) = 0 with r² < R²: (−b + √Δ)/v², written as
+/// (R² − r²)/(b + √Δ) when b > 0 so that no digits cancel. `None` if the pair is at rest. A pair that
+/// round-off left just outside while receding leaves at once.
+///
+/// ```
+/// use engine::{prediction::pair_exit_time, Vec2};
+/// // at distance 1 receding at 1: reaches 1.5 after 0.5
+/// let t = pair_exit_time(Vec2::new(1.0, 0.0), Vec2::new(1.0, 0.0), 1.5).unwrap();
+/// assert!((t - 0.5).abs() < 1e-15);
+/// ```
+#[inline]
+pub fn pair_exit_time(r: Vec2, v: Vec2, radius: f64) -> Option<f64> {
+    let v2 = v.norm2();
+    if v2 == 0.0 {
+        return None;
+    }
+    let b = r.dot(v);
+    let room = radius * radius - r.norm2();
+    let delta = (b * b + v2 * room).max(0.0);
+    let t = if b > 0.0 {
+        room / (b + delta.sqrt())
+    } else {
+        (-b + delta.sqrt()) / v2
+    };
+    Some(t.max(0.0))
+}
+
 /// Time for a coordinate at `x` moving with constant speed `v` to leave the interval [`lo`, `hi`].
 ///
 /// Returns the time and whether the exit is through `hi`. `None` when `v == 0`. A coordinate that round-off

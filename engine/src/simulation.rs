@@ -10,6 +10,7 @@ use crate::fel::{Cbt, Event, EventLists, EventQueue, MAX_DISKS, Target};
 use crate::flight::{Flight, Free};
 use crate::observe::{Contact, Observer};
 use crate::particles::{Particle, Species};
+use crate::potential::{PairPotential, Steps};
 use crate::prediction::{linear_exit_time, pair_time};
 use crate::vec2::Vec2;
 use crate::walls::{Side, Walls};
@@ -40,6 +41,9 @@ pub struct Scene {
     pub species: Vec<Species>,
     /// Number of timer leaves (measurement, snapshot or stop events scheduled by the caller).
     pub timers: usize,
+    /// Piecewise-constant potentials between species pairs; a pair not listed is a pair of hard
+    /// disks at contact distance (σ_a + σ_b)/2.
+    pub potentials: Vec<PairPotential>,
 }
 
 impl Scene {
@@ -51,6 +55,7 @@ impl Scene {
             walls,
             species: vec![Species::UNIT],
             timers: 0,
+            potentials: Vec::new(),
         }
     }
 }
@@ -138,8 +143,12 @@ pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt> {
     walls: Walls,
     l: [f64; 2],
     species: Vec<Species>,
-    /// Contact distance (σ_a + σ_b)/2 for each species pair, row-major.
+    /// Contact distance of the hard core for each species pair, row-major (0 for a pair without one).
     contact: Vec<f64>,
+    /// The stepped potential of each species pair, row-major (None: plain hard disks).
+    steps: Vec<Option<Steps>>,
+    /// Potential energy of the stepped potentials, kept up to date at every step crossing.
+    well_energy: f64,
     particles: Vec<Particle>,
     lists: EventLists,
     cells: Cells,
@@ -200,7 +209,32 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 contact[a * ns + b] = 0.5 * (scene.species[a].sigma + scene.species[b].sigma);
             }
         }
-        let range = contact.iter().copied().fold(0.0, f64::max);
+        let mut steps: Vec<Option<Steps>> = vec![None; ns * ns];
+        for pp in &scene.potentials {
+            let [a, b] = pp.species;
+            if a >= ns || b >= ns {
+                return Err(InputError::range(
+                    "potential species",
+                    format!("{a}, {b}"),
+                    format!("indices below {ns}"),
+                ));
+            }
+            pp.steps.validate()?;
+            if steps[a * ns + b].is_some() {
+                return Err(InputError::Contradiction(format!(
+                    "potentials: species pair ({a}, {b}) is given twice"
+                )));
+            }
+            for (x, y) in [(a, b), (b, a)] {
+                steps[x * ns + y] = Some(pp.steps.clone());
+                contact[x * ns + y] = pp.steps.core.unwrap_or(0.0);
+            }
+        }
+        let range = contact
+            .iter()
+            .copied()
+            .chain(steps.iter().flatten().map(Steps::range))
+            .fold(0.0, f64::max);
         let l = [scene.lx, scene.ly];
         let periodic = [scene.walls.periodic_axis(0), scene.walls.periodic_axis(1)];
         let mut cells = Cells::new(l, periodic, range, n)?;
@@ -251,6 +285,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             l,
             species: scene.species.clone(),
             contact,
+            steps,
+            well_energy: 0.0,
             particles,
             lists: EventLists::new(n, EventLists::DEFAULT_CAPACITY),
             cells,
@@ -272,6 +308,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 "no overlapping disks",
             ));
         }
+        sim.well_energy = sim.stepped_energy();
         for i in 0..n {
             sim.predict_all(i, None);
             sim.queue.set(i, sim.lists.min_time(i));
@@ -355,8 +392,10 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     }
 
     // ANCHOR: collide
-    /// Elastic collision of `i` and `j`: the impulse along the line of centres that conserves momentum
-    /// and kinetic energy, dp = −2μ (v·r) r / r² on `i`.
+    /// Disks `i` and `j` meet: an elastic collision, the impulse along the line of centres that
+    /// conserves momentum and kinetic energy, dp = −2μ (v·r) r / r² on `i`. For a stepped potential,
+    /// the step's rule gives the new radial relative velocity instead, and the potential energy
+    /// changes by ΔU.
     fn collide<O: Observer>(&mut self, i: usize, j: usize, obs: &mut O) {
         self.advance(i, obs);
         self.advance(j, obs);
@@ -364,8 +403,20 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let r = self.nearest_image(pi.r - pj.r);
         let v = pi.v - pj.v;
         let (mi, mj) = (self.mass(i), self.mass(j));
-        let two_mu = 2.0 * mi * mj / (mi + mj);
-        let dp = (-two_mu * r.dot(v) / r.norm2()) * r;
+        let mu = mi * mj / (mi + mj);
+        let ns = self.species.len();
+        let steps = self.steps[pi.species as usize * ns + pj.species as usize].as_ref();
+        let dp = match steps {
+            None => (-2.0 * mu * r.dot(v) / r.norm2()) * r,
+            Some(st) => {
+                let (vr_new, du) = st.cross(r, v, mu);
+                self.well_energy += du;
+                let norm = r.norm();
+                (mu * (vr_new - r.dot(v) / norm) / norm) * r
+            }
+        };
+        // a stepped pair can meet again at once (the core after falling in, the rim after a bounce)
+        let stepped = steps.is_some();
         self.particles[i].v += (1.0 / mi) * dp;
         self.particles[j].v -= (1.0 / mj) * dp;
         self.virial += r.dot(dp);
@@ -384,9 +435,15 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             self.particles[a].counter = self.particles[a].counter.wrapping_add(1);
             self.lists.clear(a);
         }
-        // Having just parted, i and j cannot meet again before one of them crosses a cell boundary.
-        self.predict_all(i, Some(j));
-        self.predict_all(j, Some(i));
+        // Having just parted, hard disks i and j cannot meet again before one of them crosses a
+        // cell boundary.
+        let (skip_j, skip_i) = if stepped {
+            (None, None)
+        } else {
+            (Some(j), Some(i))
+        };
+        self.predict_all(i, skip_j);
+        self.predict_all(j, skip_i);
         self.queue.set(i, self.lists.min_time(i));
         self.queue.set(j, self.lists.min_time(j));
     }
@@ -485,7 +542,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let ns = self.species.len();
         let row = pi.species as usize * ns;
         let (particles, lists, cells) = (&self.particles, &mut self.lists, &self.cells);
-        let (now, flight, contact) = (self.now, self.flight, &self.contact);
+        let (now, flight, contact, steps) = (self.now, self.flight, &self.contact, &self.steps);
         let overflows = &mut self.counters.overflows;
         cells.for_each_in(cell, |k| {
             if k == i || Some(k) == skip {
@@ -493,8 +550,13 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             }
             let pk = &particles[k];
             let (rk, vk) = flight.advance(pk.r, pk.v, now - pk.t);
-            let sigma = contact[row + pk.species as usize];
-            if let Some(dt) = pair_time(pi.r - (rk + shift), pi.v - vk, sigma) {
+            let pair = row + pk.species as usize;
+            let (r, v) = (pi.r - (rk + shift), pi.v - vk);
+            let next = match &steps[pair] {
+                None => pair_time(r, v, contact[pair]),
+                Some(st) => st.next_time(r, v),
+            };
+            if let Some(dt) = next {
                 let target = Target::Disk {
                     partner: k as u32,
                     counter: pk.counter,
@@ -696,12 +758,52 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             .sum()
     }
 
-    /// Potential energy in the gravity field, Σ m g y, at the present.
+    /// Potential energy at the present: in the gravity field, Σ m g y, plus that of the stepped pair
+    /// potentials.
     pub fn potential_energy(&self) -> f64 {
         let g = self.flight.g();
-        (0..self.len())
+        let gravity: f64 = (0..self.len())
             .map(|i| self.species_of(i).mass * g * self.state(i).0.y)
-            .sum()
+            .sum();
+        gravity + self.well_energy
+    }
+
+    /// Potential energy of the stepped pair potentials alone (kept up to date at every step).
+    pub fn well_energy(&self) -> f64 {
+        self.well_energy
+    }
+
+    /// The stepped potential energy recomputed from the positions: every pair within range.
+    pub fn stepped_energy(&self) -> f64 {
+        let ns = self.species.len();
+        let mut total = 0.0;
+        self.for_each_close_pair(|i, k, r| {
+            let pair = self.particles[i].species as usize * ns + self.particles[k].species as usize;
+            if let Some(st) = &self.steps[pair] {
+                total += st.energy_of(r, self.state(i).1 - self.state(k).1);
+            }
+        });
+        total
+    }
+
+    /// Calls `f(i, k, r_i − r_k)` for every pair i < k in neighbouring cells, at the present.
+    fn for_each_close_pair(&self, mut f: impl FnMut(usize, usize, Vec2)) {
+        for i in 0..self.len() {
+            let (ri, _) = self.state(i);
+            let c = self.cells.coords(self.particles[i].cell as usize);
+            for dy in -1..=1 {
+                for dx in -1..=1 {
+                    let Some(nb) = self.cells.offset(c, dx, dy) else {
+                        continue;
+                    };
+                    self.cells.for_each_in(nb.cell, |k| {
+                        if k > i {
+                            f(i, k, ri - self.state(k).0 - nb.shift);
+                        }
+                    });
+                }
+            }
+        }
     }
 
     /// Total momentum at the present.
@@ -716,29 +818,18 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.kinetic_energy() / self.len() as f64
     }
 
-    /// Smallest pair distance over contact distance, at the present (≥ 1 unless disks overlap).
+    /// Smallest pair distance over the hard-core contact distance, at the present (≥ 1 unless cores
+    /// overlap; pairs without a core are left out).
     pub fn min_contact_ratio(&self) -> f64 {
-        let mut best = f64::INFINITY;
         let ns = self.species.len();
-        for i in 0..self.len() {
-            let (ri, _) = self.state(i);
-            let si = self.particles[i].species as usize;
-            let c = self.cells.coords(self.particles[i].cell as usize);
-            for dy in -1..=1 {
-                for dx in -1..=1 {
-                    let Some(nb) = self.cells.offset(c, dx, dy) else {
-                        continue;
-                    };
-                    self.cells.for_each_in(nb.cell, |k| {
-                        if k > i {
-                            let (rk, _) = self.state(k);
-                            let sigma = self.contact[si * ns + self.particles[k].species as usize];
-                            best = best.min((ri - rk - nb.shift).norm() / sigma);
-                        }
-                    });
-                }
+        let mut best = f64::INFINITY;
+        self.for_each_close_pair(|i, k, r| {
+            let pair = self.particles[i].species as usize * ns + self.particles[k].species as usize;
+            let sigma = self.contact[pair];
+            if sigma > 0.0 {
+                best = best.min(r.norm() / sigma);
             }
-        }
+        });
         best
     }
 

@@ -8,3 +8,4 @@ pub mod problem_1_3;
 pub mod problem_1_4;
 pub mod problem_2_1;
 pub mod problem_2_4;
+pub mod problem_2_5;

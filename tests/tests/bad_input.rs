@@ -109,3 +109,33 @@ fn overlapping_or_misplaced_disks_are_refused() {
     .unwrap_err();
     assert!(message(e).contains("box width"));
 }
+
+#[test]
+fn impossible_pair_potentials_are_refused() {
+    let (l, disks) = square_box_disks(50, 0.2, true, false, 3);
+    let try_with = |potentials: Vec<engine::PairPotential>| {
+        let mut scene = Scene::new(l, l, Walls::periodic());
+        scene.potentials = potentials;
+        Simulation::<Free>::new(&scene, &disks, Free, 1)
+            .map(|_| ())
+            .unwrap_err()
+    };
+    let well = |alpha: f64| engine::PairPotential {
+        species: [0, 0],
+        steps: engine::Steps::square_well(1.0, alpha, 1.0),
+    };
+    // a well that ends inside the core
+    assert!(message(try_with(vec![well(0.8)])).contains("well range"));
+    // the same pair twice
+    assert!(message(try_with(vec![well(1.5), well(1.6)])).contains("twice"));
+    // a species that does not exist
+    let mut other = well(1.5);
+    other.species = [0, 3];
+    assert!(message(try_with(vec![other])).contains("species"));
+    // an infinite depth
+    let deep = engine::PairPotential {
+        species: [0, 0],
+        steps: engine::Steps::square_well(1.0, 1.5, f64::INFINITY),
+    };
+    assert!(message(try_with(vec![deep])).contains("depth"));
+}
