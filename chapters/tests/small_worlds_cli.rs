@@ -127,3 +127,20 @@ fn maxwellization_measures_both_rates_and_h() {
     assert_refused(bin, &["--n", "10"], "n");
     assert_refused(bin, &["--rule", "sticky"], "rule");
 }
+
+#[test]
+fn ion_electron_cools_into_a_bound_arrested_state() {
+    let bin = env!("CARGO_BIN_EXE_ion-electron");
+    let dir = tempfile::tempdir().unwrap();
+    let s = quick(bin, &[], dir.path());
+    let u = s["results"]["potential_energy_per_particle"]["value"]
+        .as_f64()
+        .unwrap();
+    assert!(u < -1.0, "cold: most particles bound, U/N = {u}");
+    assert!(s["results"]["diffusion"]["value"].as_f64().unwrap() < 0.1);
+    assert!(s["results"]["psi6"]["value"].is_number());
+    assert!(header(dir.path(), "rdf.csv").starts_with("r,g_AA,g_AB,g_BB"));
+    assert_refused(bin, &["--n", "7"], "n");
+    assert_refused(bin, &["--temperatures", "1,-1"], "temperatures");
+    assert_refused(bin, &["--density", "0.95"], "density");
+}

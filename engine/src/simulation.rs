@@ -674,6 +674,21 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         }
     }
 
+    /// Multiplies every velocity by `factor` at the present (a velocity-rescaling thermostat step:
+    /// it changes the kinetic energy, and every predicted event with it, so all are predicted again).
+    pub fn rescale_velocities(&mut self, factor: f64) {
+        self.sync(&mut ());
+        for p in &mut self.particles {
+            p.v = factor * p.v;
+            p.counter = p.counter.wrapping_add(1);
+        }
+        for i in 0..self.particles.len() {
+            self.lists.clear(i);
+            self.predict_all(i, None);
+            self.queue.set(i, self.lists.min_time(i));
+        }
+    }
+
     /// Current time since the start of the run.
     pub fn time(&self) -> f64 {
         self.origin + self.now

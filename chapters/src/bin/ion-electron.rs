@@ -1,0 +1,521 @@
+//! `ion-electron`: the two-species model of Problem 2.5. Like kinds repel as hard disks of diameter σ.
+//! An A and a B have no core, and get potential energy −ε while their centres are closer than σ.
+//!
+//! A periodic box at area density ρ_A (πNσ²/4A) is cooled in stages from a hot gas. At each stage the
+//! velocities are rescaled to the stage's temperature for a relaxation run (a velocity-rescaling
+//! thermostat, applied once per collision per particle). The measurement then runs at constant energy
+//! and records: the time-averaged potential energy per particle (exact, since U is constant between
+//! events), the mean squared displacement and diffusion coefficient (from exact flights), g_AA, g_AB
+//! and g_BB, the global bond-orientational order Ψ₆ of like neighbours, and a snapshot. `--map` repeats the
+//! cooling at several densities for a small phase map.
+
+use chapters::output::{Headline, Summary, write_csv};
+use chapters::plot::{Chart, Figure, Panels, Series};
+use chapters::{exit_on_input_error, parse_args};
+use clap::Parser;
+use engine::stats::mean_stderr;
+use engine::{
+    Free, InputError, Observer, PairPotential, Particle, Simulation, Species, Steps, Vec2, Walls,
+    init,
+};
+use rand::SeedableRng;
+use rayon::prelude::*;
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(Parser, Debug)]
+#[command(
+    about = "The ion–electron model: gas, liquid and solid of two species (Problem 2.5)",
+    allow_negative_numbers = true
+)]
+struct Args {
+    /// Number of disks (half A, half B).
+    #[arg(long, default_value_t = 1024)]
+    n: usize,
+    /// Area density ρ_A = πNσ²/(4A).
+    #[arg(long, default_value_t = 0.3)]
+    density: f64,
+    /// Temperatures k_BT/ε of the cooling stages, hottest first (comma separated).
+    #[arg(
+        long,
+        default_value = "2,1,0.6,0.4,0.3,0.25,0.2,0.15,0.1",
+        value_delimiter = ','
+    )]
+    temperatures: Vec<f64>,
+    /// Collisions per particle of relaxation at each stage.
+    #[arg(long, default_value_t = 200)]
+    relax: u64,
+    /// Collisions per particle measured at each stage.
+    #[arg(long, default_value_t = 400)]
+    collisions: u64,
+    /// Blocks per stage for the error bars.
+    #[arg(long, default_value_t = 10)]
+    blocks: usize,
+    /// Also cool at ρ_A = 0.1, 0.2, 0.4, 0.5 for a phase map.
+    #[arg(long)]
+    map: bool,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "out/ion-electron")]
+    out: PathBuf,
+    /// A reduced run that finishes in seconds.
+    #[arg(long)]
+    quick: bool,
+}
+
+/// Unwrapped displacement of every disk, from its flights (exact for straight flights).
+struct Displacements(Vec<Vec2>);
+
+impl Observer for Displacements {
+    fn flight(&mut self, i: usize, p: &Particle, dt: f64) {
+        self.0[i] += dt * p.v;
+    }
+}
+
+const R_MAX: f64 = 4.0;
+const RDF_BINS: usize = 80;
+/// Like neighbours closer than this count as bonded for ψ₆ (the first minimum of g_AA at low T).
+const PSI6_CUTOFF: f64 = 1.4;
+
+/// What one stage measured.
+#[derive(Clone, Debug)]
+struct Stage {
+    density: f64,
+    target: f64,
+    temperature: f64,
+    energy: (f64, f64),
+    diffusion: (f64, f64),
+    psi6: (f64, f64),
+    rdf: [Vec<f64>; 3],
+    snapshot: Vec<(Vec2, usize)>,
+    collisions: u64,
+    seconds: f64,
+}
+
+fn build(n: usize, density: f64, seed: u64) -> Result<Simulation, InputError> {
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+    let (mut scene, mut disks) = init::square_box_gas(
+        n,
+        density,
+        Walls::periodic(),
+        init::Placement::Triangular,
+        1.0,
+        &mut rng,
+    )?;
+    for (k, d) in disks.iter_mut().enumerate() {
+        d.species = k % 2;
+    }
+    scene.species = vec![Species::UNIT, Species::UNIT];
+    scene.potentials = vec![PairPotential {
+        species: [0, 1],
+        steps: Steps::penetrable_well(1.0, 1.0),
+    }];
+    Simulation::new(&scene, &disks, Free, seed)
+}
+
+/// Scales the velocities to kinetic temperature `t` (k_B = m = 1, d = 2).
+fn thermostat(sim: &mut Simulation, t: f64) {
+    let now = sim.temperature();
+    if now > 0.0 {
+        sim.rescale_velocities((t / now).sqrt());
+    }
+}
+
+/// g_AA, g_AB, g_BB and the global bond-orientational order Ψ₆ = |Σ e^{6iθ}|/(bonds) of like
+/// neighbours closer than the cutoff, from the present positions.
+fn structure(sim: &Simulation) -> ([Vec<f64>; 3], f64) {
+    let n = sim.len();
+    let [lx, ly] = sim.box_size();
+    let pos: Vec<(Vec2, usize)> = (0..n)
+        .map(|i| (sim.state(i).0, sim.particles()[i].species as usize))
+        .collect();
+    let w = R_MAX / RDF_BINS as f64;
+    let mut hist = [
+        vec![0.0; RDF_BINS],
+        vec![0.0; RDF_BINS],
+        vec![0.0; RDF_BINS],
+    ];
+    // the global bond order: |Σ e^{6iθ}| over like bonds, over their number
+    let (mut re, mut im, mut bonds) = (0.0, 0.0, 0u64);
+    for i in 0..n {
+        for j in i + 1..n {
+            let mut d = pos[i].0 - pos[j].0;
+            d.x -= lx * (d.x / lx).round();
+            d.y -= ly * (d.y / ly).round();
+            let r = d.norm();
+            if r >= R_MAX {
+                continue;
+            }
+            let kind = pos[i].1 + pos[j].1; // 0 AA, 1 AB, 2 BB
+            hist[kind][(r / w) as usize] += 1.0;
+            if kind != 1 && r < PSI6_CUTOFF {
+                // a bond seen from either end: six-fold symmetry does not see the turn by π
+                let (s, c) = (6.0 * d.y.atan2(d.x)).sin_cos();
+                re += c;
+                im += s;
+                bonds += 1;
+            }
+        }
+    }
+    let area = lx * ly;
+    let half = n as f64 / 2.0;
+    let norm = |kind: usize, k: usize| {
+        let shell = std::f64::consts::PI * w * w * ((k + 1).pow(2) - k.pow(2)) as f64;
+        let pairs = if kind == 1 {
+            half * half
+        } else {
+            half * (half - 1.0) / 2.0
+        };
+        pairs * shell / area
+    };
+    let rdf = [0, 1, 2].map(|kind| {
+        (0..RDF_BINS)
+            .map(|k| hist[kind][k] / norm(kind, k))
+            .collect::<Vec<f64>>()
+    });
+    let order = if bonds == 0 {
+        0.0
+    } else {
+        (re * re + im * im).sqrt() / bonds as f64
+    };
+    (rdf, order)
+}
+
+fn stage(sim: &mut Simulation, density: f64, target: f64, args: &Args, plan: (u64, u64)) -> Stage {
+    let (relax, collisions) = plan;
+    let n = sim.len() as u64;
+    let clock = Instant::now();
+    let c0 = sim.counters().collisions;
+    for _ in 0..relax {
+        thermostat(sim, target);
+        sim.run_collisions(n, &mut ());
+    }
+    thermostat(sim, target);
+    let per_block = collisions * n / args.blocks as u64;
+    let (mut energies, mut slopes, mut psis, mut temps) = (vec![], vec![], vec![], vec![]);
+    let mut rdf = [
+        vec![0.0; RDF_BINS],
+        vec![0.0; RDF_BINS],
+        vec![0.0; RDF_BINS],
+    ];
+    for _ in 0..args.blocks {
+        let mut disp = Displacements(vec![Vec2::ZERO; sim.len()]);
+        sim.sync(&mut disp);
+        let t0 = sim.time();
+        // U is constant between events: its time integral is exact
+        let (mut u_time, mut last) = (0.0, t0);
+        let target_c = sim.counters().collisions + per_block;
+        let (mut k_time, mut msd_mid, mut t_mid) = (0.0, None, 0.0);
+        while sim.counters().collisions < target_c {
+            let u = sim.well_energy();
+            sim.step_observed(&mut disp);
+            let now = sim.time();
+            u_time += u * (now - last);
+            k_time += sim.kinetic_energy() * (now - last);
+            last = now;
+            if msd_mid.is_none() && sim.counters().collisions >= target_c - per_block / 2 {
+                sim.sync(&mut disp);
+                msd_mid = Some(msd(&disp));
+                t_mid = sim.time() - t0;
+            }
+        }
+        sim.sync(&mut disp);
+        let tau = sim.time() - t0;
+        energies.push(u_time / (tau * n as f64));
+        temps.push(k_time / (tau * n as f64));
+        // diffusion from the growth of the MSD over the block's second half: 4D Δt in 2D
+        let m1 = msd(&disp);
+        slopes.push((m1 - msd_mid.unwrap_or(0.0)) / (4.0 * (tau - t_mid)));
+        let (g, psi) = structure(sim);
+        for k in 0..3 {
+            for b in 0..RDF_BINS {
+                rdf[k][b] += g[k][b] / args.blocks as f64;
+            }
+        }
+        psis.push(psi);
+    }
+    let pair = |v: &[f64]| {
+        let (m, s) = mean_stderr(v);
+        (m, s.unwrap_or(f64::NAN))
+    };
+    Stage {
+        density,
+        target,
+        temperature: mean_stderr(&temps).0,
+        energy: pair(&energies),
+        diffusion: pair(&slopes),
+        psi6: pair(&psis),
+        rdf,
+        snapshot: (0..sim.len())
+            .map(|i| (sim.state(i).0, sim.particles()[i].species as usize))
+            .collect(),
+        collisions: sim.counters().collisions - c0,
+        seconds: clock.elapsed().as_secs_f64(),
+    }
+}
+
+fn msd(d: &Displacements) -> f64 {
+    d.0.iter().map(|x| x.norm2()).sum::<f64>() / d.0.len() as f64
+}
+
+fn check(args: &Args) -> Result<(), InputError> {
+    if !(4..=100_000).contains(&args.n) || !args.n.is_multiple_of(2) {
+        return Err(InputError::range("n", args.n, "an even number 4 … 100000"));
+    }
+    init::check_density(args.density)?;
+    if args.temperatures.is_empty() {
+        return Err(InputError::range("temperatures", "none", "at least one"));
+    }
+    for &t in &args.temperatures {
+        init::check_temperature(t).map_err(|_| InputError::range("temperatures", t, "each > 0"))?;
+    }
+    if !(2..=1000).contains(&args.blocks) {
+        return Err(InputError::range("blocks", args.blocks, "2 … 1000"));
+    }
+    if args.collisions == 0 {
+        return Err(InputError::range("collisions", 0, "≥ 1 per particle"));
+    }
+    Ok(())
+}
+
+/// Gas, liquid or solid, by a rule of thumb on the measurements (the book discusses it): arrested
+/// diffusion, D < 0.01 σ√(ε/m), is solid; otherwise most particles bound (U/N < −ε) is liquid; the
+/// rest is gas.
+fn phase(s: &Stage) -> &'static str {
+    if s.diffusion.0 < 0.01 {
+        "solid"
+    } else if s.energy.0 < -1.0 {
+        "liquid"
+    } else {
+        "gas"
+    }
+}
+
+fn cool(args: &Args, density: f64, plan: (u64, u64), n: usize) -> Vec<Stage> {
+    let mut sim = exit_on_input_error(build(n, density, args.seed));
+    args.temperatures
+        .iter()
+        .map(|&t| stage(&mut sim, density, t, args, plan))
+        .collect()
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Args = parse_args();
+    exit_on_input_error(check(&args));
+    let (n, plan) = if args.quick {
+        (
+            args.n.min(256),
+            (args.relax.min(20), args.collisions.min(40)),
+        )
+    } else {
+        (args.n, (args.relax, args.collisions))
+    };
+    exit_on_input_error(build(n, args.density, args.seed).map(|_| ()));
+    let densities: Vec<f64> = if args.map {
+        vec![0.1, 0.2, args.density, 0.4, 0.5]
+    } else {
+        vec![args.density]
+    };
+    let clock = Instant::now();
+    let runs: Vec<Vec<Stage>> = densities
+        .par_iter()
+        .map(|&rho| cool(&args, rho, plan, n))
+        .collect();
+    let wall = clock.elapsed().as_secs_f64();
+    let main_run = runs
+        .iter()
+        .find(|r| r[0].density == args.density)
+        .expect("the main density");
+    let last = main_run.last().expect("at least one stage");
+
+    let w = R_MAX / RDF_BINS as f64;
+    let rows: Vec<Vec<f64>> = (0..RDF_BINS)
+        .map(|k| {
+            vec![
+                (k as f64 + 0.5) * w,
+                last.rdf[0][k],
+                last.rdf[1][k],
+                last.rdf[2][k],
+            ]
+        })
+        .collect();
+    write_csv(&args.out, "rdf.csv", &["r", "g_AA", "g_AB", "g_BB"], &rows)?;
+    let stage_rows: Vec<Vec<f64>> = runs
+        .iter()
+        .flatten()
+        .map(|s| {
+            vec![
+                s.density,
+                s.target,
+                s.temperature,
+                s.energy.0,
+                s.energy.1,
+                s.diffusion.0,
+                s.diffusion.1,
+                s.psi6.0,
+                s.psi6.1,
+            ]
+        })
+        .collect();
+    write_csv(
+        &args.out,
+        "stages.csv",
+        &[
+            "density",
+            "T_target",
+            "T",
+            "U_per_particle",
+            "U_stderr",
+            "diffusion",
+            "diffusion_stderr",
+            "psi6",
+            "psi6_stderr",
+        ],
+        &stage_rows,
+    )?;
+    let rdf_chart = |s: &Stage| Chart {
+        title: format!("k_BT/ε = {:.2} ({})", s.temperature, phase(s)),
+        x_label: "r (σ)".into(),
+        y_label: "g(r)".into(),
+        series: ["g_AA", "g_AB", "g_BB"]
+            .iter()
+            .enumerate()
+            .map(|(k, name)| {
+                Series::line(
+                    *name,
+                    (0..RDF_BINS)
+                        .map(|b| ((b as f64 + 0.5) * w, s.rdf[k][b]))
+                        .collect(),
+                )
+            })
+            .collect(),
+    };
+    let picks = [0, main_run.len() / 2, main_run.len() - 1];
+    Panels {
+        charts: picks.iter().map(|&k| rdf_chart(&main_run[k])).collect(),
+        columns: 3,
+    }
+    .write(&args.out, "rdf")?;
+    let snap = |s: &Stage| Chart {
+        title: format!("k_BT/ε = {:.2}", s.temperature),
+        x_label: "x (σ)".into(),
+        y_label: "y (σ)".into(),
+        series: ["A", "B"]
+            .iter()
+            .enumerate()
+            .map(|(k, name)| {
+                Series::data(
+                    *name,
+                    s.snapshot
+                        .iter()
+                        .filter(|p| p.1 == k)
+                        .map(|p| (p.0.x, p.0.y))
+                        .collect(),
+                    None,
+                )
+            })
+            .collect(),
+    };
+    Panels {
+        charts: picks.iter().map(|&k| snap(&main_run[k])).collect(),
+        columns: 3,
+    }
+    .write(&args.out, "snapshots")?;
+    let against_t = |f: fn(&Stage) -> (f64, f64), label: &str| Chart {
+        title: format!("{label} against temperature"),
+        x_label: "k_BT/ε".into(),
+        y_label: label.into(),
+        series: runs
+            .iter()
+            .map(|r| {
+                Series::data(
+                    format!("ρ_A = {}", r[0].density),
+                    r.iter().map(|s| (s.temperature, f(s).0)).collect(),
+                    Some(r.iter().map(|s| f(s).1).collect()),
+                )
+            })
+            .collect(),
+    };
+    Panels {
+        charts: vec![
+            against_t(|s| s.energy, "U/(Nε)"),
+            against_t(|s| s.diffusion, "D (σ√(ε/m))"),
+            against_t(|s| s.psi6, "⟨|ψ₆|⟩"),
+        ],
+        columns: 3,
+    }
+    .write(&args.out, "phases")?;
+
+    // the phase map: every stage at (ρ_A, T), by its label
+    Chart {
+        title: "Phase map of the ion–electron model (labels from D and U/N)".into(),
+        x_label: "area density ρ_A".into(),
+        y_label: "k_BT/ε".into(),
+        series: ["gas", "liquid", "solid"]
+            .iter()
+            .map(|&label| {
+                Series::data(
+                    label,
+                    runs.iter()
+                        .flatten()
+                        .filter(|s| phase(s) == label)
+                        .map(|s| (s.density, s.temperature))
+                        .collect(),
+                    None,
+                )
+            })
+            .collect(),
+    }
+    .write(&args.out, "phase_map")?;
+
+    let total: u64 = runs.iter().flatten().map(|s| s.collisions).sum();
+    let mut summary = Summary::default();
+    summary.input("n", n);
+    summary.input("density", args.density);
+    summary.input("temperatures", args.temperatures.clone());
+    summary.input("relax_collisions_per_particle", plan.0);
+    summary.input("collisions_per_particle", plan.1);
+    summary.input("blocks", args.blocks);
+    summary.input("map", args.map);
+    summary.input("seed", args.seed);
+    summary.input("quick", args.quick);
+    summary.run("collisions", total);
+    summary.run("wall_seconds", wall);
+    summary.run("collisions_per_second", total as f64 / wall);
+    let headline = |(v, s): (f64, f64), what: &str| Headline {
+        value: v,
+        stderr: Some(s),
+        reference: None,
+        source: format!(
+            "{what} at the coldest stage (k_BT/ε = {:.3}), ρ_A = {}; block errors",
+            last.temperature, args.density
+        ),
+    };
+    summary.result(
+        "potential_energy_per_particle",
+        headline(last.energy, "time-averaged U/(Nε)"),
+    );
+    summary.result("diffusion", headline(last.diffusion, "MSD/(4t)"));
+    summary.result("psi6", headline(last.psi6, "mean |ψ₆| of like neighbours"));
+    let path = summary.write(&args.out)?;
+    println!("ion–electron model, N = {n}: {total} collisions in {wall:.1} s");
+    for s in runs.iter().flatten() {
+        println!(
+            "  ρ_A = {:.2}  T = {:.3}: U/N = {:+.4} ± {:.4}, D = {:.4} ± {:.4}, ψ₆ = {:.3} ± {:.3}  {}  ({:.1} s)",
+            s.density,
+            s.temperature,
+            s.energy.0,
+            s.energy.1,
+            s.diffusion.0,
+            s.diffusion.1,
+            s.psi6.0,
+            s.psi6.1,
+            phase(s),
+            s.seconds
+        );
+    }
+    println!("wrote {} and rdf.csv, stages.csv, plots", path.display());
+    Ok(())
+}
