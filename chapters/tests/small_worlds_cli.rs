@@ -144,3 +144,21 @@ fn ion_electron_cools_into_a_bound_arrested_state() {
     assert_refused(bin, &["--temperatures", "1,-1"], "temperatures");
     assert_refused(bin, &["--density", "0.95"], "density");
 }
+
+#[test]
+fn bench_measures_every_queue_and_writes_the_scaling_table() {
+    let bin = env!("CARGO_BIN_EXE_bench");
+    let dir = tempfile::tempdir().unwrap();
+    let s = quick(bin, &["--n-max", "1000", "--densities", "0.3"], dir.path());
+    assert!(s["run"]["wall_seconds"].as_f64().unwrap() > 0.0);
+    let text = std::fs::read_to_string(dir.path().join("scaling.csv")).unwrap();
+    assert!(text.starts_with("queue,n,density,collisions_per_second,bytes_per_particle"));
+    for queue in ["cbt", "heap", "scan"] {
+        assert!(
+            text.lines().any(|l| l.starts_with(queue)),
+            "{queue} missing"
+        );
+    }
+    assert_refused(bin, &["--densities", "0.95"], "densities");
+    assert_refused(bin, &["--n-max", "10"], "n-max");
+}
