@@ -6,7 +6,8 @@
 //!
 //! - **Flights.** Every stretch of every trajectory is cut where it crosses a mesh line (exact crossing
 //!   times, straight or parabolic) and each piece is integrated into its cell: particle-time, area,
-//!   mass, momentum m c, the kinetic stress m c⊗c and the kinetic energy flux ½ m c² c. Along a flight
+//!   mass, momentum m c, the kinetic stress m c⊗c, the kinetic energy flux ½ m c² c, and, with stepped
+//!   potentials, the disk's share uᵢ of its pair energies (half of each) and uᵢ c. Along a flight
 //!   the velocity is at most linear in time, so these integrands are polynomials of degree ≤ 3, which
 //!   two-point Gauss–Legendre quadrature integrates exactly: the time averages are exact under gravity
 //!   too, not sampled (eq 10).
@@ -52,6 +53,10 @@ pub struct CellSums {
     pub stress: Tensor2,
     /// ∫ Σ ½ m c² c dt.
     pub energy_flux: Vec2,
+    /// ∫ Σ uᵢ dt, with uᵢ each disk's share (half of each pair energy) of the stepped potentials.
+    pub potential: f64,
+    /// ∫ Σ uᵢ c dt.
+    pub potential_flux: Vec2,
 }
 
 impl Add for CellSums {
@@ -64,6 +69,8 @@ impl Add for CellSums {
             momentum: self.momentum + o.momentum,
             stress: self.stress + o.stress,
             energy_flux: self.energy_flux + o.energy_flux,
+            potential: self.potential + o.potential,
+            potential_flux: self.potential_flux + o.potential_flux,
         }
     }
 }
@@ -80,6 +87,8 @@ pub struct FaceSums {
     pub momentum: Vec2,
     /// Kinetic energy carried across by crossings: Σ ± ½ m c².
     pub energy: f64,
+    /// Potential energy carried across by crossings: Σ ± uᵢ (the disk's share of its bonds).
+    pub potential: f64,
     /// Momentum handed across in collisions (received by the disk on the positive side).
     pub coll_momentum: Vec2,
     /// Energy handed across in collisions.
@@ -94,6 +103,7 @@ impl Add for FaceSums {
             mass: self.mass + o.mass,
             momentum: self.momentum + o.momentum,
             energy: self.energy + o.energy,
+            potential: self.potential + o.potential,
             coll_momentum: self.coll_momentum + o.coll_momentum,
             coll_energy: self.coll_energy + o.coll_energy,
         }
@@ -108,6 +118,7 @@ impl FaceSums {
             mass: f * self.mass,
             momentum: f * self.momentum,
             energy: f * self.energy,
+            potential: f * self.potential,
             coll_momentum: f * self.coll_momentum,
             coll_energy: f * self.coll_energy,
         }
@@ -118,9 +129,9 @@ impl FaceSums {
         self.momentum + self.coll_momentum
     }
 
-    /// Total energy across: kinetic plus collisional.
+    /// Total energy across: kinetic, potential (carried by bound disks) and collisional.
     pub fn total_energy(&self) -> f64 {
-        self.energy + self.coll_energy
+        self.energy + self.potential + self.coll_energy
     }
 }
 
@@ -176,6 +187,10 @@ pub struct Fields {
     /// Collisional heat flux: energy handed across the faces per unit time and length, less the work
     /// of the collisional stress carried by the flow (P_coll·v).
     pub collisional_heat_flux: Vec2,
+    /// Potential energy density of the stepped potentials (each pair's energy shared by its disks).
+    pub potential_energy_density: f64,
+    /// Potential energy carried by the peculiar velocities, ⟨Σ uᵢ Cᵢ⟩/A (q_φ1 of eq 78).
+    pub potential_heat_flux: Vec2,
 }
 
 impl Fields {
@@ -189,9 +204,9 @@ impl Fields {
         0.5 * self.pressure_tensor().trace()
     }
 
-    /// Full heat flux q = q_K + q_coll.
+    /// Full heat flux q = q_K + q_coll + q_φ1.
     pub fn heat_flux(&self) -> Vec2 {
-        self.kinetic_heat_flux + self.collisional_heat_flux
+        self.kinetic_heat_flux + self.collisional_heat_flux + self.potential_heat_flux
     }
 }
 
@@ -354,6 +369,8 @@ impl Block {
             collisional_pressure: p_coll,
             kinetic_heat_flux: per * q_k,
             collisional_heat_flux: j_coll - p_coll.dot(u),
+            potential_energy_density: c.potential * per,
+            potential_heat_flux: per * (c.potential_flux - c.potential * u),
         }
     }
 
@@ -402,11 +419,12 @@ pub fn over_blocks(blocks: &[Block], f: impl Fn(&Block) -> f64) -> (f64, Option<
     mean_stderr(&values)
 }
 
-/// Mass and area of each species, as the mesh needs them.
+/// Mass and area of a disk's species, and its share of the stepped potential energy.
 #[derive(Clone, Copy, Debug)]
 struct Body {
     mass: f64,
     area: f64,
+    share: f64,
 }
 
 /// The observation mesh: an [`Observer`] that accumulates the current block.
@@ -414,6 +432,8 @@ struct Body {
 pub struct Mesh<F: Flight> {
     flight: F,
     bodies: Vec<Body>,
+    /// Each disk's share of the stepped potential energy (half of each of its pair energies).
+    shares: Vec<f64>,
     /// The mesh cell each disk is in, followed logically along its flights.
     home: Vec<[usize; 2]>,
     current: Block,
@@ -449,12 +469,14 @@ impl<F: Flight> Mesh<F> {
             .map(|s| Body {
                 mass: s.mass,
                 area: std::f64::consts::FRAC_PI_4 * s.sigma * s.sigma,
+                share: 0.0,
             })
             .collect();
         let home = sim.particles().iter().map(|p| grid.cell_of(p.r)).collect();
         Ok(Mesh {
             flight: sim.flight(),
             bodies,
+            shares: sim.well_energy_shares(),
             home,
             current: Block::empty(grid),
             start: sim.time(),
@@ -492,11 +514,13 @@ impl<F: Flight> Mesh<F> {
         s.time += dt;
         s.area += body.area * dt;
         s.mass += body.mass * dt;
+        s.potential += body.share * dt;
         let mut add = |c: Vec2, w: f64| {
             let mw = body.mass * w;
             s.momentum += mw * c;
             s.stress += mw * Tensor2::outer(c, c);
             s.energy_flux += (0.5 * mw * c.norm2()) * c;
+            s.potential_flux += (body.share * w) * c;
         };
         if self.flight.g() == 0.0 {
             add(v0, dt);
@@ -547,6 +571,7 @@ impl<F: Flight> Mesh<F> {
         f.mass += sign * body.mass;
         f.momentum += (sign * body.mass) * c;
         f.energy += sign * 0.5 * body.mass * c.norm2();
+        f.potential += sign * body.share;
         let mut beyond = cell;
         beyond[axis] = next;
         Some(beyond)
@@ -561,8 +586,13 @@ impl<F: Flight> Mesh<F> {
         if a == b {
             return;
         }
-        // the disk on the positive side of a line receives (dp, de) if it is i
-        let (dp, de) = if b > a { (c.dp, c.de) } else { (-c.dp, -c.de) };
+        // the disk on the positive side of a line receives (dp, de) if it is i; a step's potential
+        // energy du is shared by the two, so the energy handed across is de + du/2 (or its opposite)
+        let (dp, de) = if b > a {
+            (c.dp, c.de + 0.5 * c.du)
+        } else {
+            (-c.dp, -c.de - 0.5 * c.du)
+        };
         let h = g.h(axis);
         let (lo, hi) = (a.min(b), a.max(b));
         let m = g.cells[axis] as i64;
@@ -587,7 +617,10 @@ impl<F: Flight> Mesh<F> {
 
 impl<F: Flight> Observer for Mesh<F> {
     fn flight(&mut self, i: usize, p: &Particle, dt: f64) {
-        let body = self.bodies[p.species as usize];
+        let body = Body {
+            share: self.shares[i],
+            ..self.bodies[p.species as usize]
+        };
         let g = self.current.grid;
         let mut cell = self.home[i];
         let (mut r0, v0) = (g.image_near(p.r, cell), p.v);
@@ -640,6 +673,9 @@ impl<F: Flight> Observer for Mesh<F> {
     fn collision(&mut self, c: &Contact) {
         self.book_exchange(c, 0);
         self.book_exchange(c, 1);
+        // a step crossed: the pair's energy changes, shared equally
+        self.shares[c.i] += 0.5 * c.du;
+        self.shares[c.j] += 0.5 * c.du;
     }
 
     fn wall(&mut self, _i: usize, p: &Particle, side: Side, dp: Vec2, de: f64) {

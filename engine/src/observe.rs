@@ -38,8 +38,10 @@ pub struct Contact {
     pub r: Vec2,
     /// Impulse on `i`.
     pub dp: Vec2,
-    /// Kinetic energy gained by `i` (and lost by `j`: the collision is elastic).
+    /// Kinetic energy gained by `i`; `j` gained −`de` − `du` (energy is conserved).
     pub de: f64,
+    /// Change of the pair's potential energy (nonzero only when a stepped potential is crossed).
+    pub du: f64,
 }
 
 impl Observer for () {}

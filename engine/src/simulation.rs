@@ -406,13 +406,13 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let mu = mi * mj / (mi + mj);
         let ns = self.species.len();
         let steps = self.steps[pi.species as usize * ns + pj.species as usize].as_ref();
-        let dp = match steps {
-            None => (-2.0 * mu * r.dot(v) / r.norm2()) * r,
+        let (dp, du) = match steps {
+            None => ((-2.0 * mu * r.dot(v) / r.norm2()) * r, 0.0),
             Some(st) => {
                 let (vr_new, du) = st.cross(r, v, mu);
                 self.well_energy += du;
                 let norm = r.norm();
-                (mu * (vr_new - r.dot(v) / norm) / norm) * r
+                ((mu * (vr_new - r.dot(v) / norm) / norm) * r, du)
             }
         };
         // a stepped pair can meet again at once (the core after falling in, the rim after a bounce)
@@ -430,6 +430,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             r,
             dp,
             de,
+            du,
         });
         for a in [i, j] {
             self.particles[a].counter = self.particles[a].counter.wrapping_add(1);
@@ -799,6 +800,22 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             }
         });
         total
+    }
+
+    /// Each disk's share of the stepped potential energy: half of every pair energy it takes part in
+    /// (they sum to [`well_energy`](Self::well_energy)), at the present.
+    pub fn well_energy_shares(&self) -> Vec<f64> {
+        let ns = self.species.len();
+        let mut shares = vec![0.0; self.len()];
+        self.for_each_close_pair(|i, k, r| {
+            let pair = self.particles[i].species as usize * ns + self.particles[k].species as usize;
+            if let Some(st) = &self.steps[pair] {
+                let u = st.energy_of(r, self.state(i).1 - self.state(k).1);
+                shares[i] += 0.5 * u;
+                shares[k] += 0.5 * u;
+            }
+        });
+        shares
     }
 
     /// Calls `f(i, k, r_i − r_k)` for every pair i < k in neighbouring cells, at the present.

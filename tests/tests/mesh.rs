@@ -298,3 +298,94 @@ fn one_disk_spends_in_each_cell_exactly_the_time_its_trajectory_says() {
         "{kinetic} vs {exact}"
     );
 }
+
+/// A square-well gas (ε = ½ k_BT, range 1.5σ) between a hot bottom and a cold top, periodic sideways.
+fn square_well_gas_between(bottom: Wall, top: Wall) -> Simulation {
+    let mut sim = gas_between_walls(bottom, top, 1.0, Free, 21);
+    let (l, disks): (f64, Vec<Disk>) = (
+        sim.box_size()[0],
+        (0..sim.len())
+            .map(|i| {
+                let (r, v) = sim.state(i);
+                Disk { r, v, species: 0 }
+            })
+            .collect(),
+    );
+    let mut scene = Scene::new(
+        l,
+        l,
+        Walls::new(Wall::Periodic, Wall::Periodic, bottom, top),
+    );
+    scene.potentials = vec![engine::PairPotential {
+        species: [0, 0],
+        steps: engine::Steps::square_well(1.0, 1.5, 0.5),
+    }];
+    sim = Simulation::new(&scene, &disks, Free, 21).unwrap();
+    sim
+}
+
+/// Kinetic energy plus potential shares of the disks with lo ≤ y < hi, at the present.
+fn slab_energy(sim: &Simulation, lo: f64, hi: f64) -> f64 {
+    let shares = sim.well_energy_shares();
+    (0..sim.len())
+        .filter(|&i| (lo..hi).contains(&sim.state(i).0.y))
+        .map(|i| 0.5 * sim.state(i).1.norm2() + shares[i])
+        .sum()
+}
+
+#[test]
+fn with_wells_the_mesh_holds_the_potential_energy_and_its_flux() {
+    let hot = Wall::ThermalSlip { temperature: 2.0 };
+    let cold = Wall::ThermalSlip { temperature: 1.0 };
+    let mut sim = square_well_gas_between(hot, cold);
+    sim.run_collisions(200_000, &mut ());
+    let mut mesh = Mesh::new([2, 8], &mut sim).unwrap();
+    // ∫U dt by stepping: U is constant between events
+    let mut u_time = Vec::new();
+    let mut slab_gain = Vec::new();
+    for _ in 0..20 {
+        let e0 = slab_energy(&sim, 15.0, 25.0);
+        let (mut total, mut last) = (0.0, sim.time());
+        let target = sim.counters().collisions + 40_000;
+        while sim.counters().collisions < target {
+            let u = sim.well_energy();
+            sim.step_observed(&mut mesh);
+            total += u * (sim.time() - last);
+            last = sim.time();
+        }
+        mesh.close_block(&mut sim);
+        u_time.push(total);
+        slab_gain.push(slab_energy(&sim, 15.0, 25.0) - e0);
+    }
+    let blocks = mesh.blocks();
+    let area = sim.box_size()[0] * sim.box_size()[1];
+    // exact balance: what the fluxes say entered the slab between lines 3 and 5 is what its energy
+    // (kinetic plus shares of potential) gained, block by block
+    for (k, (b, de)) in blocks.iter().zip(&slab_gain).enumerate() {
+        let (below, above) = (b.line_flux(1, 3), b.line_flux(1, 5));
+        let inflow = (below.total_energy() - above.total_energy()) * b.duration * sim.box_size()[0];
+        assert!(
+            (inflow - de).abs() < 1e-8,
+            "block {k}: fluxes {inflow} vs slab gain {de}"
+        );
+    }
+    for (b, u) in blocks.iter().zip(&u_time) {
+        let density = b.region(0..2, 0..8).potential_energy_density;
+        assert!(
+            (density * area * b.duration - u).abs() < 1e-9 * u.abs(),
+            "{density} vs {u}"
+        );
+    }
+    assert!(u_time[0] < 0.0, "bonds form");
+    // energy balance with bonds: kinetic, potential and collisional parts through every line
+    let input = over_blocks(blocks, |b| b.wall_flux(Side::Bottom).energy);
+    assert!(input.0 > 0.0);
+    for k in 1..8 {
+        let through = over_blocks(blocks, |b| b.line_flux(1, k).total_energy());
+        assert_within(&format!("energy through line {k}"), through, input.0, 5.0);
+    }
+    let q = rows_over_blocks(blocks, 2..6, |b, iy| b.row(iy).heat_flux().y);
+    for (iy, q) in q.into_iter().enumerate() {
+        assert_within(&format!("q_y in row {}", iy + 2), q, input.0, 5.0);
+    }
+}
