@@ -32,8 +32,11 @@ pub struct Steps {
     pub shells: Vec<Shell>,
 }
 
-/// Relative tolerance (on r²) within which a pair counts as sitting on a step radius.
-const ON_STEP: f64 = 1e-9;
+/// Relative tolerance (on r²) within which a pair counts as sitting on a step radius, where the sign
+/// of r·v decides its side. It must exceed the round-off of a pair just put on the step by an event
+/// (about 10⁻¹³ relative for boxes of 10³ σ) and be as small as possible otherwise: a pair that
+/// happens to be predicted while within it, outside and moving in, is taken as already inside.
+const ON_STEP: f64 = 1e-11;
 
 impl Steps {
     /// Hard core σ with a well of depth `depth` out to `alpha`·σ.
