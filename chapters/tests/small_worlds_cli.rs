@@ -161,4 +161,10 @@ fn bench_measures_every_queue_and_writes_the_scaling_table() {
     }
     assert_refused(bin, &["--densities", "0.95"], "densities");
     assert_refused(bin, &["--n-max", "10"], "n-max");
+    let dir = tempfile::tempdir().unwrap();
+    quick(bin, &["--sweep", "--densities", "0.3"], dir.path());
+    assert!(
+        header(dir.path(), "sweep.csv")
+            .starts_with("parameter,value,density,collisions_per_second")
+    );
 }

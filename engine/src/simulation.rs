@@ -44,6 +44,11 @@ pub struct Scene {
     /// Piecewise-constant potentials between species pairs; a pair not listed is a pair of hard
     /// disks at contact distance (σ_a + σ_b)/2.
     pub potentials: Vec<PairPotential>,
+    /// Smallest side of the algorithm cells; `None` for the largest interaction range (the default,
+    /// and the smallest allowed).
+    pub cell_side: Option<f64>,
+    /// Slots of each disk's event list (1 … 255).
+    pub list_capacity: usize,
 }
 
 impl Scene {
@@ -56,6 +61,8 @@ impl Scene {
             species: vec![Species::UNIT],
             timers: 0,
             potentials: Vec::new(),
+            cell_side: None,
+            list_capacity: EventLists::DEFAULT_CAPACITY,
         }
     }
 }
@@ -237,7 +244,22 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             .fold(0.0, f64::max);
         let l = [scene.lx, scene.ly];
         let periodic = [scene.walls.periodic_axis(0), scene.walls.periodic_axis(1)];
-        let mut cells = Cells::new(l, periodic, range, n)?;
+        let side = scene.cell_side.unwrap_or(range);
+        if !(side >= range && side.is_finite()) {
+            return Err(InputError::range(
+                "cell side",
+                side,
+                format!("≥ the interaction range {range} (finite)"),
+            ));
+        }
+        if !(1..=255).contains(&scene.list_capacity) {
+            return Err(InputError::range(
+                "list capacity",
+                scene.list_capacity,
+                "1 … 255 events per disk",
+            ));
+        }
+        let mut cells = Cells::new(l, periodic, side, n)?;
 
         let mut particles = Vec::with_capacity(n);
         for (i, d) in disks.iter().enumerate() {
@@ -288,7 +310,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             steps,
             well_energy: 0.0,
             particles,
-            lists: EventLists::new(n, EventLists::DEFAULT_CAPACITY),
+            lists: EventLists::new(n, scene.list_capacity),
             cells,
             queue: Q::with_leaves(n + scene.timers),
             timers: vec![f64::INFINITY; scene.timers],

@@ -139,3 +139,17 @@ fn impossible_pair_potentials_are_refused() {
     };
     assert!(message(try_with(vec![deep])).contains("depth"));
 }
+
+#[test]
+fn cells_smaller_than_the_range_and_impossible_list_lengths_are_refused() {
+    let (l, disks) = square_box_disks(50, 0.2, true, false, 3);
+    let build = |tune: &dyn Fn(&mut Scene)| {
+        let mut scene = Scene::new(l, l, Walls::periodic());
+        tune(&mut scene);
+        Simulation::<Free>::new(&scene, &disks, Free, 1).map(|_| ())
+    };
+    assert!(message(build(&|s| s.cell_side = Some(0.5)).unwrap_err()).contains("cell side"));
+    assert!(message(build(&|s| s.list_capacity = 0).unwrap_err()).contains("list capacity"));
+    assert!(message(build(&|s| s.list_capacity = 300).unwrap_err()).contains("list capacity"));
+    assert!(build(&|s| s.cell_side = Some(2.0)).is_ok());
+}

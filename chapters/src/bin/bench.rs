@@ -4,6 +4,9 @@
 //! The queues: the CBT of the notes (the default), a binary heap with lazy deletion, and the linear
 //! scan (the obviously right reference, up to N = 3000). All runs are sequential on one core, so
 //! their ratios within one run are meaningful on a noisy machine.
+//!
+//! `--sweep` instead trades the two sizes of the data structures at N = 10⁴: the slots of each disk's
+//! event list, and the side of the algorithm cells relative to the interaction range.
 
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
@@ -35,6 +38,9 @@ struct Args {
     /// Output folder.
     #[arg(long, default_value = "out/bench")]
     out: PathBuf,
+    /// Sweep list capacity and cell size at N = 10⁴ instead of scaling with N.
+    #[arg(long)]
+    sweep: bool,
     /// A reduced run that finishes in seconds.
     #[arg(long)]
     quick: bool,
@@ -49,6 +55,7 @@ struct Point {
     bytes: f64,
     stale: f64,
     crossings: f64,
+    overflows: f64,
 }
 
 fn measure<Q: EventQueue>(
@@ -58,8 +65,20 @@ fn measure<Q: EventQueue>(
     collisions: u64,
     seed: u64,
 ) -> Result<Point, InputError> {
+    measure_tuned::<Q>(queue, n, density, collisions, seed, |_| {})
+}
+
+/// As [`measure`], with the scene adjusted by `tune` (cell side, list capacity).
+fn measure_tuned<Q: EventQueue>(
+    queue: &'static str,
+    n: usize,
+    density: f64,
+    collisions: u64,
+    seed: u64,
+    tune: impl Fn(&mut engine::Scene),
+) -> Result<Point, InputError> {
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
-    let (scene, disks) = init::square_box_gas(
+    let (mut scene, disks) = init::square_box_gas(
         n,
         density,
         Walls::periodic(),
@@ -67,6 +86,7 @@ fn measure<Q: EventQueue>(
         1.0,
         &mut rng,
     )?;
+    tune(&mut scene);
     let mut sim: Simulation<Free, Q> = Simulation::new(&scene, &disks, Free, seed)?;
     // relax: 10 collisions per disk melt the lattice
     sim.run_collisions(10 * n as u64, &mut ());
@@ -79,6 +99,7 @@ fn measure<Q: EventQueue>(
         queue,
         n,
         density,
+        overflows: c.overflows as f64 / c.collisions as f64,
         rate: c.collisions as f64 / seconds,
         bytes: sim.bytes_per_particle(),
         stale: c.stale as f64 / c.collisions as f64,
@@ -107,9 +128,120 @@ fn check(args: &Args) -> Result<(), InputError> {
     Ok(())
 }
 
+/// The sweep: list capacity (with cells of the interaction range) and cell side (with 12 slots).
+fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+    let n = if args.quick { 2_000 } else { 10_000 };
+    let collisions = if args.quick { 100_000 } else { 2_000_000 };
+    let capacities = [3usize, 4, 6, 8, 12, 16, 24];
+    let factors = [1.0, 1.25, 1.5, 2.0, 3.0];
+    let mut rows = Vec::new();
+    for &density in &args.densities {
+        for &cap in &capacities {
+            let p = measure_tuned::<Cbt>("cbt", n, density, collisions, args.seed, |s| {
+                s.list_capacity = cap
+            });
+            let p = exit_on_input_error(p);
+            rows.push((0.0, cap as f64, p));
+        }
+        for &f in &factors {
+            let p = measure_tuned::<Cbt>("cbt", n, density, collisions, args.seed, |s| {
+                s.cell_side = Some(f)
+            });
+            let p = exit_on_input_error(p);
+            rows.push((1.0, f, p));
+        }
+        eprintln!("  ρ_A = {density} done");
+    }
+    let table: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|(kind, value, p)| {
+            vec![
+                *kind,
+                *value,
+                p.density,
+                p.rate,
+                p.bytes,
+                p.overflows,
+                p.stale,
+                p.crossings,
+            ]
+        })
+        .collect();
+    write_csv(
+        &args.out,
+        "sweep.csv",
+        &[
+            "parameter",
+            "value",
+            "density",
+            "collisions_per_second",
+            "bytes_per_particle",
+            "overflows_per_collision",
+            "stale_per_collision",
+            "crossings_per_collision",
+        ],
+        &table,
+    )?;
+    let panel = |kind: f64, title: &str, x: &str| Chart {
+        title: title.into(),
+        x_label: x.into(),
+        y_label: "million collisions per second".into(),
+        series: args
+            .densities
+            .iter()
+            .map(|&d| {
+                Series::data(
+                    format!("ρ_A = {d}"),
+                    rows.iter()
+                        .filter(|(k, _, p)| *k == kind && p.density == d)
+                        .map(|(_, v, p)| (*v, p.rate / 1e6))
+                        .collect(),
+                    None,
+                )
+            })
+            .collect(),
+    };
+    Panels {
+        charts: vec![
+            panel(0.0, &format!("Event-list slots per disk, N = {n}"), "slots"),
+            panel(
+                1.0,
+                &format!("Cell side, N = {n}"),
+                "cell side / interaction range",
+            ),
+        ],
+        columns: 2,
+    }
+    .write(&args.out, "sweep")?;
+    let mut summary = Summary::default();
+    summary.input("sweep", true);
+    summary.input("n", n);
+    summary.input("densities", args.densities.clone());
+    summary.input("collisions", collisions);
+    summary.input("seed", args.seed);
+    summary.input("quick", args.quick);
+    let path = summary.write(&args.out)?;
+    println!("bench --sweep, N = {n}:");
+    for (kind, value, p) in &rows {
+        let what = if *kind == 0.0 { "slots" } else { "cell side" };
+        println!(
+            "  ρ_A = {:.2} {what} = {value}: {:.3} M/s, {:.0} bytes/disk, {:.1e} overflows per collision",
+            p.density,
+            p.rate / 1e6,
+            p.bytes,
+            p.overflows
+        );
+    }
+    println!("wrote {} and sweep.csv, sweep.png", path.display());
+    Ok(())
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Args = parse_args();
     exit_on_input_error(check(&args));
+    if args.sweep {
+        return sweep(&args);
+    }
     let (n_max, floor) = if args.quick {
         (args.n_max.min(10_000), 50_000)
     } else {
