@@ -33,6 +33,7 @@ pub mod potential;
 pub mod prediction;
 pub mod rods;
 pub mod simulation;
+pub mod soft;
 pub mod stats;
 pub mod theory;
 pub mod two_balls;
