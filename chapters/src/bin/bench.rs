@@ -2,7 +2,8 @@
 //! same equilibrium scenes (periodic square box, triangular start, T = 1).
 //!
 //! The queues: the CBT of the notes (the default), a binary heap with lazy deletion, and the linear
-//! scan (the obviously right reference, up to N = 3000). All runs are sequential on one core, so
+//! scan (the obviously right reference, up to N = 3000). Beside them, the straightforward O(N²)
+//! program of Problem 1.4 (at N = 100 only, timed from the lattice). All runs are sequential on one core, so
 //! their ratios within one run are meaningful on a noisy machine.
 //!
 //! `--sweep` instead trades the two sizes of the data structures at N = 10⁴: the slots of each disk's
@@ -142,6 +143,34 @@ fn check(args: &Args) -> Result<(), InputError> {
         ));
     }
     Ok(())
+}
+
+/// The straightforward O(N²) program of Problem 1.4 (`solutions::problem_1_4`) on the same scene,
+/// timed from the lattice (it is too slow to relax first).
+fn measure_solution(
+    n: usize,
+    density: f64,
+    collisions: u64,
+    seed: u64,
+) -> Result<Point, InputError> {
+    let (scene, disks) = lattice_gas(n, density, seed)?;
+    let r = disks.iter().map(|d| [d.r.x, d.r.y]).collect();
+    let v = disks.iter().map(|d| [d.v.x, d.v.y]).collect();
+    let mut sys = solutions::problem_1_4::HardDisks::new(r, v, scene.lx, 1.0, true);
+    let clock = Instant::now();
+    while sys.collisions < collisions {
+        sys.step();
+    }
+    Ok(Point {
+        queue: "o(n2)",
+        n,
+        density,
+        rate: collisions as f64 / clock.elapsed().as_secs_f64(),
+        bytes: 32.0,
+        stale: 0.0,
+        crossings: 0.0,
+        overflows: 0.0,
+    })
 }
 
 /// The sweep: list capacity (with cells of the interaction range) and cell side (with 12 slots).
@@ -461,6 +490,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let scan = measure::<LinearScan>("scan", n, density, collisions / 10, args.seed);
                 points.push(run(scan));
             }
+            // the O(N²) program is bearable at N = 100 only (it checks 9 images of every pair)
+            if n <= 100 {
+                points.push(run(measure_solution(n, density, 5 * n as u64, args.seed)));
+            }
             eprintln!("  ρ_A = {density}, N = {n} done");
         }
     }
@@ -501,7 +534,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             title: format!("ρ_A = {d}"),
             x_label: "log₁₀ N".into(),
             y_label: "million collisions per second".into(),
-            series: ["cbt", "heap", "scan"]
+            series: ["cbt", "heap", "scan", "o(n2)"]
                 .iter()
                 .map(|&q| {
                     Series::data(
