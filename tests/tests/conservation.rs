@@ -56,7 +56,7 @@ fn no_overlaps_after_a_million_collisions_at_density_0_7() {
 }
 
 #[test]
-fn cbt_heap_and_linear_scan_queues_give_bit_identical_runs() {
+fn all_queues_give_bit_identical_runs() {
     let (l, disks) = square_box_disks(200, 0.4, true, false, 6);
     let scene = Scene::new(l, l, Walls::periodic());
     let mut a: Simulation = Simulation::new(&scene, &disks, engine::Free, 1).unwrap();
@@ -64,11 +64,15 @@ fn cbt_heap_and_linear_scan_queues_give_bit_identical_runs() {
         Simulation::new(&scene, &disks, engine::Free, 1).unwrap();
     let mut c: Simulation<engine::Free, engine::LazyHeap> =
         Simulation::new(&scene, &disks, engine::Free, 1).unwrap();
+    let mut d: Simulation<engine::Free, engine::Calendar> =
+        Simulation::new(&scene, &disks, engine::Free, 1).unwrap();
     for _ in 0..50_000 {
         let step = a.step();
         assert_eq!(step, b.step());
         assert_eq!(step, c.step());
+        assert_eq!(step, d.step());
     }
     assert_eq!(a.time().to_bits(), b.time().to_bits());
     assert_eq!(a.time().to_bits(), c.time().to_bits());
+    assert_eq!(a.time().to_bits(), d.time().to_bits());
 }

@@ -1,28 +1,31 @@
-//! Invalidation and ordering: the CBT and the lazy heap always name the same next event as a full
-//! linear scan.
+//! Invalidation and ordering: the CBT, the lazy heap and the calendar queue always name the same next
+//! event as a full linear scan.
 
 use engine::fel::{Event, EventLists, Target};
-use engine::{Cbt, EventQueue, LazyHeap, LinearScan, Side};
+use engine::{Calendar, Cbt, EventQueue, LazyHeap, LinearScan, Side};
 use proptest::prelude::*;
 
 proptest! {
     #[test]
-    fn cbt_and_heap_roots_equal_linear_scan_after_any_updates(
+    fn every_queue_names_the_linear_scans_next_event_after_any_updates(
         leaves in 1usize..70,
         updates in prop::collection::vec((0usize..70, prop_oneof![Just(f64::INFINITY), 0.0f64..100.0]), 1..300),
     ) {
         let mut cbt = Cbt::with_leaves(leaves);
         let mut heap = LazyHeap::with_leaves(leaves);
+        let mut calendar = Calendar::with_leaves(leaves);
         let mut scan = LinearScan::with_leaves(leaves);
         for (leaf, t) in updates {
             let leaf = leaf % leaves;
             cbt.set(leaf, t);
             heap.set(leaf, t);
+            calendar.set(leaf, t);
             scan.set(leaf, t);
             let expected = scan.peek();
             prop_assert_eq!(cbt.peek(), expected);
             // an empty heap names leaf 0 at +∞, as the others do when every leaf is at +∞
             prop_assert_eq!(heap.peek(), expected);
+            prop_assert_eq!(calendar.peek(), expected);
         }
     }
 

@@ -1,8 +1,8 @@
 //! `bench`: collisions per second of the engine against N, for each future-event-list queue, on the
 //! same equilibrium scenes (periodic square box, triangular start, T = 1).
 //!
-//! The queues: the CBT of the notes (the default), a binary heap with lazy deletion, and the linear
-//! scan (the obviously right reference, up to N = 3000). Beside them, the straightforward O(N²)
+//! The queues: the CBT of the notes (the default), a binary heap with lazy deletion, a calendar queue
+//! (Paul 2007), and the linear scan (the obviously right reference, up to N = 3000). Beside them, the straightforward O(N²)
 //! program of Problem 1.4 (at N = 100 only, timed from the lattice). All runs are sequential on one core, so
 //! their ratios within one run are meaningful on a noisy machine.
 //!
@@ -15,7 +15,9 @@ use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
-use engine::{Cbt, EventQueue, Free, InputError, LazyHeap, LinearScan, Simulation, Walls, init};
+use engine::{
+    Calendar, Cbt, EventQueue, Free, InputError, LazyHeap, LinearScan, Simulation, Walls, init,
+};
 use rand::SeedableRng;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -486,6 +488,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             points.push(run(measure::<LazyHeap>(
                 "heap", n, density, collisions, args.seed,
             )));
+            let calendar = measure::<Calendar>("calendar", n, density, collisions, args.seed);
+            points.push(run(calendar));
             if n <= 3_000 {
                 let scan = measure::<LinearScan>("scan", n, density, collisions / 10, args.seed);
                 points.push(run(scan));
@@ -534,7 +538,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             title: format!("ρ_A = {d}"),
             x_label: "log₁₀ N".into(),
             y_label: "million collisions per second".into(),
-            series: ["cbt", "heap", "scan", "o(n2)"]
+            series: ["cbt", "heap", "calendar", "scan", "o(n2)"]
                 .iter()
                 .map(|&q| {
                     Series::data(
