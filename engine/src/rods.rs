@@ -125,10 +125,7 @@ impl Line {
 
     /// Replaces the velocities (at the present time) and predicts again.
     pub fn set_velocities(&mut self, v: &[f64]) {
-        for i in 0..self.len() {
-            self.x[i] = self.position(i);
-            self.since[i] = self.t;
-        }
+        self.restart_stretches();
         self.v.copy_from_slice(v);
         self.predict_all();
     }
@@ -191,6 +188,24 @@ impl Line {
         self.queue.set(leaf, self.t + dt);
     }
 
+    /// Predicts again every leaf that depends on the particles `changed`: their pairs, and an end if
+    /// the first or the last particle is among them.
+    fn predict_around(&mut self, changed: std::ops::RangeInclusive<usize>) {
+        let n = self.len();
+        let (lo, hi) = (*changed.start(), *changed.end());
+        if n >= 2 {
+            for pair in lo.saturating_sub(1)..=hi.min(n - 2) {
+                self.predict(pair);
+            }
+        }
+        if lo == 0 {
+            self.predict(n - 1);
+        }
+        if hi == n - 1 {
+            self.predict(n);
+        }
+    }
+
     /// Time to the next event, and which.
     pub fn next_event(&mut self) -> (f64, LineEvent) {
         let n = self.len();
@@ -219,26 +234,20 @@ impl Line {
         self.t += dt;
         let n = self.len();
         let mut impulse = 0.0;
-        match event {
+        let changed = match event {
             LineEvent::Left => {
                 self.close(0, obs);
                 self.x[0] = 0.5 * self.a;
                 impulse = -2.0 * self.v[0];
                 self.v[0] = -self.v[0];
-                if n >= 2 {
-                    self.predict(0);
-                }
-                self.predict(n - 1);
+                0..=0
             }
             LineEvent::Right => {
                 self.close(n - 1, obs);
                 self.x[n - 1] = self.l - 0.5 * self.a;
                 impulse = -2.0 * self.v[n - 1];
                 self.v[n - 1] = -self.v[n - 1];
-                if n >= 2 {
-                    self.predict(n - 2);
-                }
-                self.predict(n);
+                n - 1..=n - 1
             }
             LineEvent::Pair(k) => {
                 self.close(k, obs);
@@ -261,24 +270,20 @@ impl Line {
                     (a, b)
                 };
                 self.collisions += 1;
-                for leaf in k.saturating_sub(1)..=(k + 1).min(n - 2) {
-                    self.predict(leaf);
-                }
-                if k == 0 {
-                    self.predict(n - 1);
-                }
-                if k + 2 == n {
-                    self.predict(n);
-                }
+                k..=k + 1
             }
-        }
-        if n == 1 {
-            // one particle: each end's event depends on the other's bounce
-            self.predict(0);
-            self.predict(1);
-        }
+        };
+        self.predict_around(changed);
         obs.wall_impulse += impulse.abs();
         (event, impulse)
+    }
+
+    /// Starts every particle's stretch at the present time without recording the ones that end.
+    fn restart_stretches(&mut self) {
+        for i in 0..self.len() {
+            self.x[i] = self.position(i);
+            self.since[i] = self.t;
+        }
     }
 
     /// Closes every stretch at the present time and the averaging period of `obs` with it.
@@ -348,8 +353,7 @@ impl LineAverages {
             time: 0.0,
             wall_impulse: 0.0,
         };
-        let mut discard = avg.clone();
-        line.finish(&mut discard);
+        line.restart_stretches();
         avg.start = line.t;
         avg
     }
@@ -517,6 +521,21 @@ mod tests {
         let d = exact_density(n, a, l, 100);
         let total: f64 = d.iter().map(|x| x * l / 100.0).sum();
         assert!((total - n as f64).abs() < 1e-9, "{total}");
+    }
+
+    #[test]
+    fn a_single_rod_bounces_between_the_ends_with_its_period() {
+        let mut line = Line::new(1, 1.0, 5.0, Rule::Elastic, 1.0, 3).unwrap();
+        line.set_velocities(&[0.5]);
+        let mut avg = LineAverages::begin(&mut line, 10, 0.0, 0, 5.0, 10);
+        let (first, _) = line.step(&mut avg);
+        let t0 = line.t;
+        for _ in 0..10 {
+            line.step(&mut avg);
+        }
+        // ten more hits, alternating ends, each a free length 4 apart at speed 0.5
+        assert_eq!(first, LineEvent::Right);
+        assert!((line.t - t0 - 10.0 * 8.0).abs() < 1e-12, "{}", line.t - t0);
     }
 
     #[test]

@@ -216,7 +216,11 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 contact[a * ns + b] = 0.5 * (scene.species[a].sigma + scene.species[b].sigma);
             }
         }
-        let mut steps: Vec<Option<Steps>> = vec![None; ns * ns];
+        // left empty for a scene of plain hard disks, so the prediction loop never looks at it
+        let mut steps: Vec<Option<Steps>> = Vec::new();
+        if !scene.potentials.is_empty() {
+            steps = vec![None; ns * ns];
+        }
         for pp in &scene.potentials {
             let [a, b] = pp.species;
             if a >= ns || b >= ns {
@@ -427,7 +431,10 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let (mi, mj) = (self.mass(i), self.mass(j));
         let mu = mi * mj / (mi + mj);
         let ns = self.species.len();
-        let steps = self.steps[pi.species as usize * ns + pj.species as usize].as_ref();
+        let steps = self
+            .steps
+            .get(pi.species as usize * ns + pj.species as usize)
+            .and_then(Option::as_ref);
         let (dp, du) = match steps {
             None => ((-2.0 * mu * r.dot(v) / r.norm2()) * r, 0.0),
             Some(st) => {
@@ -575,9 +582,9 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             let (rk, vk) = flight.advance(pk.r, pk.v, now - pk.t);
             let pair = row + pk.species as usize;
             let (r, v) = (pi.r - (rk + shift), pi.v - vk);
-            let next = match &steps[pair] {
-                None => pair_time(r, v, contact[pair]),
-                Some(st) => st.next_time(r, v),
+            let next = match steps.get(pair) {
+                Some(Some(st)) => st.next_time(r, v),
+                _ => pair_time(r, v, contact[pair]),
             };
             if let Some(dt) = next {
                 let target = Target::Disk {
@@ -813,15 +820,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
 
     /// The stepped potential energy recomputed from the positions: every pair within range.
     pub fn stepped_energy(&self) -> f64 {
-        let ns = self.species.len();
-        let mut total = 0.0;
-        self.for_each_close_pair(|i, k, r| {
-            let pair = self.particles[i].species as usize * ns + self.particles[k].species as usize;
-            if let Some(st) = &self.steps[pair] {
-                total += st.energy_of(r, self.state(i).1 - self.state(k).1);
-            }
-        });
-        total
+        self.well_energy_shares().iter().sum()
     }
 
     /// Each disk's share of the stepped potential energy: half of every pair energy it takes part in
@@ -829,6 +828,9 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     pub fn well_energy_shares(&self) -> Vec<f64> {
         let ns = self.species.len();
         let mut shares = vec![0.0; self.len()];
+        if self.steps.is_empty() {
+            return shares;
+        }
         self.for_each_close_pair(|i, k, r| {
             let pair = self.particles[i].species as usize * ns + self.particles[k].species as usize;
             if let Some(st) = &self.steps[pair] {
