@@ -4,6 +4,7 @@
 pub mod fields;
 pub mod output;
 pub mod plot;
+pub mod stationary;
 
 /// Prints an input error as one line naming the parameter and exits with code 2.
 pub fn exit_on_input_error<T, E: std::fmt::Display>(r: Result<T, E>) -> T {

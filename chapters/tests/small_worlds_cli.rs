@@ -1,42 +1,8 @@
 //! The `two-balls`, `hard-rods` and `bouncer` binaries as a user runs them: outputs, headline keys,
 //! CSV columns, and one-line errors with exit code 2 that leave nothing behind.
 
-use std::path::Path;
-use std::process::{Command, Output};
-
-fn run(bin: &str, args: &[&str]) -> Output {
-    Command::new(bin).args(args).output().expect("runs")
-}
-
-fn quick(bin: &str, extra: &[&str], dir: &Path) -> serde_json::Value {
-    let mut args = vec!["--quick", "--out", dir.to_str().unwrap()];
-    args.extend(extra);
-    let out = run(bin, &args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
-}
-
-fn header(dir: &Path, file: &str) -> String {
-    let text = std::fs::read_to_string(dir.join(file)).unwrap();
-    text.lines().next().unwrap().to_string()
-}
-
-fn assert_refused(bin: &str, args: &[&str], flag: &str) {
-    let dir = tempfile::tempdir().unwrap();
-    let out_dir = dir.path().join("out");
-    let mut all = args.to_vec();
-    all.extend(["--out", out_dir.to_str().unwrap()]);
-    let out = run(bin, &all);
-    assert_eq!(out.status.code(), Some(2), "{args:?}");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
-    assert!(err.contains(flag), "{err} should name {flag}");
-    assert!(!out_dir.exists(), "nothing written for {args:?}");
-}
+mod common;
+use common::{assert_refused, header, quick};
 
 #[test]
 fn two_balls_conserves_energy_and_writes_its_section() {

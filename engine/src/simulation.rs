@@ -13,7 +13,7 @@ use crate::particles::{Particle, Species};
 use crate::potential::{PairPotential, Steps};
 use crate::prediction::{linear_exit_time, pair_time};
 use crate::vec2::Vec2;
-use crate::walls::{Side, Walls};
+use crate::walls::{Side, Wall, Walls, profile_temperature, validate_profiles};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
@@ -49,6 +49,9 @@ pub struct Scene {
     pub cell_side: Option<f64>,
     /// Slots of each disk's event list (1 … 255).
     pub list_capacity: usize,
+    /// Temperatures along each [`Wall::ProfiledNonSlip`] side, indexed by [`Side`] (empty for the
+    /// others); see [`crate::walls::profile_temperature`].
+    pub profiles: [Vec<f64>; 4],
 }
 
 impl Scene {
@@ -63,6 +66,7 @@ impl Scene {
             potentials: Vec::new(),
             cell_side: None,
             list_capacity: EventLists::DEFAULT_CAPACITY,
+            profiles: Default::default(),
         }
     }
 }
@@ -148,6 +152,8 @@ const REBASE_EVENTS_PER_DISK: u64 = 16;
 pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt> {
     flight: F,
     walls: Walls,
+    /// Temperatures along profiled walls (see [`Scene::profiles`]).
+    profiles: [Vec<f64>; 4],
     l: [f64; 2],
     species: Vec<Species>,
     /// Contact distance of the hard core for each species pair, row-major (0 for a pair without one).
@@ -188,6 +194,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             }
         }
         scene.walls.validate()?;
+        validate_profiles(&scene.walls, &scene.profiles)?;
         let g = flight.g();
         if !(g >= 0.0 && g.is_finite()) {
             return Err(InputError::range("g", g, "g ≥ 0 (finite), pointing to −y"));
@@ -308,6 +315,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let mut sim = Simulation {
             flight,
             walls: scene.walls,
+            profiles: scene.profiles.clone(),
             l,
             species: scene.species.clone(),
             contact,
@@ -489,7 +497,19 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let p = &mut self.particles[i];
         *p.r.get_mut(axis) = level;
         let old = p.v;
-        p.v = self.walls.side(side).bounce(side, old, m, &mut self.rng);
+        let wall = match self.walls.side(side) {
+            Wall::ProfiledNonSlip => {
+                let along = 1 - axis;
+                Wall::ThermalNonSlip {
+                    temperature: profile_temperature(
+                        &self.profiles[side as usize],
+                        p.r.get(along) / self.l[along],
+                    ),
+                }
+            }
+            w => w,
+        };
+        p.v = wall.bounce(side, old, m, &mut self.rng);
         p.counter = p.counter.wrapping_add(1);
         let dp = m * (p.v - old);
         let de = 0.5 * m * (p.v.norm2() - old.norm2());

@@ -67,3 +67,61 @@ pub fn maxwell_speed_pdf(c: f64, t: f64, m: f64) -> f64 {
 pub fn maxwell_speed_bin(a: f64, b: f64, t: f64, m: f64) -> f64 {
     (-m * a * a / (2.0 * t)).exp() - (-m * b * b / (2.0 * t)).exp()
 }
+
+/// dH/dρ_A of Henderson's equation of state (eq 4): (ρ_A/4)/(1 − ρ_A)² + 2(1 + ρ_A²/8)/(1 − ρ_A)³.
+pub fn henderson_z_slope(rho: f64) -> f64 {
+    let u = 1.0 - rho;
+    0.25 * rho / (u * u) + 2.0 * (1.0 + rho * rho / 8.0) / (u * u * u)
+}
+
+/// Enskog's thermal conductivity of hard disks (eq 67, Gass 1971), in units σ = m = k_B = 1:
+/// k = (2.058/χ) √(T/π) [1 + (3/2)(2ρ_Aχ) + 0.8718 (2ρ_Aχ)²], with χ from Henderson (eq 5), so that
+/// 2ρ_Aχ = H − 1.
+///
+/// ```
+/// use engine::theory::enskog_conductivity;
+/// // the dilute limit: 2.058 √(T/π); and k ∝ √T at any density (eq 85)
+/// assert!((enskog_conductivity(1e-12, 1.0) - 2.058 / std::f64::consts::PI.sqrt()).abs() < 1e-9);
+/// assert!((enskog_conductivity(0.2, 4.0) - 2.0 * enskog_conductivity(0.2, 1.0)).abs() < 1e-12);
+/// ```
+pub fn enskog_conductivity(rho: f64, t: f64) -> f64 {
+    let chi = chi_henderson(rho);
+    let y = 2.0 * rho * chi;
+    2.058 / chi * (t / PI).sqrt() * (1.0 + 1.5 * y + 0.8718 * y * y)
+}
+
+/// Heat capacity per disk at constant pressure of the hard-disk fluid with Henderson's equation of
+/// state, in units of k_B: c_p = c_v + T (∂p/∂T)²_n / (n² (∂p/∂n)_T) = 1 + H²/(H + ρ_A H′), with
+/// c_v = d/2 = 1 (hard disks store no potential energy). It is 2 in the dilute limit.
+///
+/// ```
+/// use engine::theory::{henderson_z, isobaric_heat_capacity};
+/// // c_p = (∂h/∂T)_p with the enthalpy per disk h = T + p/n = (1 + H)T, at fixed p = nHT
+/// let density_at = |target: f64| {
+///     // ρ_A H(ρ_A) = π p/(4T) = target, by bisection
+///     let (mut lo, mut hi) = (0.0, 0.9);
+///     for _ in 0..200 {
+///         let mid = 0.5 * (lo + hi);
+///         if mid * henderson_z(mid) < target { lo = mid } else { hi = mid }
+///     }
+///     0.5 * (lo + hi)
+/// };
+/// let (rho, dt) = (0.3, 1e-5);
+/// let target = rho * henderson_z(rho); // at T = 1
+/// let h = |t: f64| (1.0 + henderson_z(density_at(target / t))) * t;
+/// let cp = (h(1.0 + dt) - h(1.0 - dt)) / (2.0 * dt);
+/// assert!((cp - isobaric_heat_capacity(rho)).abs() < 1e-6);
+/// assert!((isobaric_heat_capacity(1e-9) - 2.0).abs() < 1e-6);
+/// ```
+pub fn isobaric_heat_capacity(rho: f64) -> f64 {
+    let h = henderson_z(rho);
+    1.0 + h * h / (h + rho * henderson_z_slope(rho))
+}
+
+/// Thermal diffusivity κ = k/(n c_p) of the hard-disk fluid (σ = m = k_B = 1), n = 4ρ_A/π: the
+/// diffusion constant of temperature when the pressure stays uniform, as it does in a column
+/// whose sound crossing time is shorter than its heat diffusion time.
+pub fn thermal_diffusivity(rho: f64, t: f64) -> f64 {
+    let n = 4.0 * rho / PI;
+    enskog_conductivity(rho, t) / (n * isobaric_heat_capacity(rho))
+}

@@ -7,6 +7,8 @@
 //!   instead imposes a lower temperature (the classic bug, tested in `tests/`);
 //! - thermal non-slip: normal as above, tangential drawn from N(0, k_B T/m);
 //! - moving thermal non-slip: as non-slip, plus the wall's own velocity on the tangential component;
+//! - profiled thermal non-slip: as non-slip, at a temperature that varies along the wall (the lateral
+//!   walls of the thermal-slip experiment, §2.7), tabulated in the scene (see [`profile_temperature`]);
 //! - periodic: the disk re-enters through the opposite side; collisions across the boundary are real.
 
 use crate::error::InputError;
@@ -74,6 +76,9 @@ pub enum Wall {
         /// Tangential velocity of the wall (along +x for bottom/top, +y for left/right).
         velocity: f64,
     },
+    /// Both components thermalised at the temperature the scene's profile for this side gives at the
+    /// point of the hit ([`profile_temperature`]).
+    ProfiledNonSlip,
     /// Opposite sides identified.
     Periodic,
 }
@@ -85,7 +90,7 @@ impl Wall {
             Wall::ThermalSlip { temperature }
             | Wall::ThermalNonSlip { temperature }
             | Wall::MovingThermal { temperature, .. } => Some(temperature),
-            Wall::Specular | Wall::Periodic => None,
+            Wall::Specular | Wall::ProfiledNonSlip | Wall::Periodic => None,
         }
     }
 
@@ -112,10 +117,68 @@ impl Wall {
                 *out.get_mut(n) = inward * flux_weighted_speed(temperature / m, rng);
                 *out.get_mut(t) = velocity + gaussian(temperature / m, rng);
             }
+            Wall::ProfiledNonSlip => {
+                unreachable!("a profiled wall bounces as ThermalNonSlip at its local temperature")
+            }
             Wall::Periodic => unreachable!("a periodic side has no bounce"),
         }
         out
     }
+}
+
+/// The temperature of a profiled wall at fraction `s` ∈ [0, 1] of its length (from the bottom for the
+/// left and right sides, from the left for the bottom and top): `samples` are the temperatures at the
+/// centres of equal segments of the wall (e.g. the rows of a measured profile), interpolated linearly
+/// between centres and held constant beyond the first and the last.
+///
+/// ```
+/// use engine::walls::profile_temperature;
+/// let t = [1.0, 0.5];
+/// assert_eq!(profile_temperature(&t, 0.1), 1.0);
+/// assert_eq!(profile_temperature(&t, 0.5), 0.75);
+/// assert_eq!(profile_temperature(&t, 0.9), 0.5);
+/// ```
+pub fn profile_temperature(samples: &[f64], s: f64) -> f64 {
+    let x = s * samples.len() as f64 - 0.5;
+    if x <= 0.0 {
+        return samples[0];
+    }
+    let k = x.floor() as usize;
+    if k + 1 >= samples.len() {
+        return samples[samples.len() - 1];
+    }
+    let w = x - k as f64;
+    (1.0 - w) * samples[k] + w * samples[k + 1]
+}
+
+/// Checks the temperature profiles of a scene against its walls: a profiled side needs at least one
+/// temperature, each > 0 and finite; any other side takes none.
+pub fn validate_profiles(walls: &Walls, profiles: &[Vec<f64>; 4]) -> Result<(), InputError> {
+    for side in Side::ALL {
+        let p = &profiles[side as usize];
+        if walls.side(side) == Wall::ProfiledNonSlip {
+            if p.is_empty() {
+                return Err(InputError::range(
+                    "wall temperature profile",
+                    format!("none on {side:?}"),
+                    "at least one temperature",
+                ));
+            }
+            if let Some(&t) = p.iter().find(|t| !(**t > 0.0 && t.is_finite())) {
+                return Err(InputError::range(
+                    "wall temperature profile",
+                    t,
+                    "T > 0 (finite)",
+                ));
+            }
+        } else if !p.is_empty() {
+            return Err(InputError::Contradiction(format!(
+                "walls: a temperature profile is given for {side:?}, which is {:?}, not ProfiledNonSlip",
+                walls.side(side)
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Speed normal to a thermal wall: density ∝ v exp(−v²/2θ) on v > 0, θ = k_B T/m.

@@ -61,6 +61,13 @@ pub fn gas_between_walls<F: Flight>(
     flight: F,
     seed: u64,
 ) -> Simulation<F> {
+    let walls = Walls::new(Wall::Periodic, Wall::Periodic, bottom, top);
+    gas_in(&Scene::new(40.0, 40.0, walls), t0, flight, seed)
+}
+
+/// 300 unit disks at random in the 40 × 40 box of `scene` (periodic sideways), with Maxwellian
+/// velocities at temperature `t0`, under the law of flight `flight`.
+pub fn gas_in<F: Flight>(scene: &Scene, t0: f64, flight: F, seed: u64) -> Simulation<F> {
     let (n, l) = (300, 40.0);
     let mut g = rng(seed);
     let r = init::positions(
@@ -73,6 +80,5 @@ pub fn gas_between_walls<F: Flight>(
     )
     .expect("placeable");
     let disks = init::disks_of_one_species(&r, 1.0, t0, &mut g);
-    let walls = Walls::new(Wall::Periodic, Wall::Periodic, bottom, top);
-    Simulation::new(&Scene::new(l, l, walls), &disks, flight, seed).expect("valid scene")
+    Simulation::new(scene, &disks, flight, seed).expect("valid scene")
 }

@@ -153,3 +153,29 @@ fn cells_smaller_than_the_range_and_impossible_list_lengths_are_refused() {
     assert!(message(build(&|s| s.list_capacity = 300).unwrap_err()).contains("list capacity"));
     assert!(build(&|s| s.cell_side = Some(2.0)).is_ok());
 }
+
+#[test]
+fn missing_impossible_or_misplaced_wall_profiles_are_refused() {
+    let (l, disks) = square_box_disks(50, 0.2, false, false, 3);
+    let p = Wall::ProfiledNonSlip;
+    let build = |walls: Walls, tune: &dyn Fn(&mut Scene)| {
+        let mut scene = Scene::new(l, l, walls);
+        tune(&mut scene);
+        Simulation::<Free>::new(&scene, &disks, Free, 1).map(|_| ())
+    };
+    let sides = Walls::new(p, p, Wall::Specular, Wall::Specular);
+    let missing = build(sides, &|_| {}).unwrap_err();
+    assert!(message(missing).contains("wall temperature profile"));
+    let negative = build(sides, &|s| {
+        s.profiles[0] = vec![1.0, -0.5];
+        s.profiles[1] = vec![1.0];
+    });
+    assert!(message(negative.unwrap_err()).contains("T > 0"));
+    let misplaced = build(Walls::specular(), &|s| s.profiles[2] = vec![1.0]);
+    assert!(message(misplaced.unwrap_err()).contains("not ProfiledNonSlip"));
+    let fine = build(sides, &|s| {
+        s.profiles[0] = vec![1.0, 0.5];
+        s.profiles[1] = vec![0.7];
+    });
+    assert!(fine.is_ok());
+}

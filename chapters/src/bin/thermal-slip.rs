@@ -1,0 +1,614 @@
+//! `thermal-slip`: a dilute gas slips along walls that carry a temperature gradient (notes §2.4, §2.7,
+//! eq 58, Table 5, Fig. 7 left).
+//!
+//! A square box of side L = √(N/n) (n = N/L² the number density of Table 5, n = 4ρ_A/π), thermal
+//! non-slip floor at T_b = 1 and ceiling at T_t, no gravity. Two stages, as in the notes:
+//!
+//! - **[A]** periodic sides: the gas settles into the one-dimensional conduction profile T(z);
+//! - **[B]** the sides become thermal non-slip walls at that T(z) (engine [`Wall::ProfiledNonSlip`],
+//!   interpolated between the rows of [A]), and the gas flows: along the side walls towards the hot
+//!   floor, back up through the middle.
+//!
+//! [B] measures on a mesh whose cells are about a mean free path ℓ wide the velocity v_z of the gas in
+//! the columns next to the side walls, and the heat flux q and pressure p of the bulk, against
+//! v_z = −q/(8p) (eq 58). Both stages run several independent initial conditions in parallel;
+//! error bars are from blocks. `--table5` runs both systems of Table 5.
+
+use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
+use chapters::output::{Headline, Summary, write_csv};
+use chapters::plot::{Chart, Figure, Series};
+use chapters::stationary::{collisions_in, measure, over, thermal_relaxation_time};
+use chapters::{exit_on_input_error, parse_args};
+use clap::Parser;
+use engine::mesh::Block;
+use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
+use rand::SeedableRng;
+use rayon::prelude::*;
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+#[derive(Parser, Debug)]
+#[command(
+    about = "Thermal slip of a dilute gas along walls with a temperature gradient (notes §2.7, Table 5)",
+    allow_negative_numbers = true
+)]
+struct Args {
+    /// Number of disks.
+    #[arg(long, default_value_t = 1444)]
+    n: usize,
+    /// Area density ρ_A = πNσ²/(4L²) [default: π/4 × 0.05, Table 5's n = N/L² = 0.05].
+    #[arg(long)]
+    density: Option<f64>,
+    /// Temperature of the ceiling, in units of the floor's (0 < T_t/T_b < 1).
+    #[arg(long, default_value_t = 0.1)]
+    t_top: f64,
+    /// Mesh cells per side [default: L/ℓ rounded, cells about a mean free path wide].
+    #[arg(long)]
+    mesh: Option<usize>,
+    /// Relaxation of each stage, in units of the thermal relaxation time τ = L²/(π²κ).
+    #[arg(long, default_value_t = 10.0)]
+    relax: f64,
+    /// Measurement of stage [B] per initial condition, in units of τ ([A] measures a fifth of it).
+    #[arg(long, default_value_t = 100.0)]
+    measure: f64,
+    /// Collisions measured in [B] per initial condition (overrides --measure).
+    #[arg(long)]
+    collisions: Option<u64>,
+    /// Independent initial conditions per stage (run in parallel).
+    #[arg(long, default_value_t = 2)]
+    runs: usize,
+    /// Blocks per initial condition, for the error bars.
+    #[arg(long, default_value_t = 20)]
+    blocks: usize,
+    /// Run both systems of Table 5 (N = 1444, n = 0.05 and N = 8100, n = 0.01).
+    #[arg(long)]
+    table5: bool,
+    /// Seed of the first initial condition (the others follow it).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "out/thermal-slip")]
+    out: PathBuf,
+    /// A reduced run that finishes in seconds.
+    #[arg(long)]
+    quick: bool,
+}
+
+const T_BOTTOM: f64 = 1.0;
+
+/// One system of Table 5.
+#[derive(Clone, Copy, Debug)]
+struct System {
+    n: usize,
+    density: f64,
+    t_top: f64,
+    mesh: usize,
+}
+
+impl System {
+    fn new(n: usize, density: f64, t_top: f64, mesh: Option<usize>) -> Result<Self, InputError> {
+        if !(16..=1_000_000).contains(&n) {
+            return Err(InputError::range("n", n, "16 … 1000000"));
+        }
+        if !(density > 0.0 && density <= 0.1) {
+            return Err(InputError::range(
+                "density",
+                density,
+                "0 < ρ_A ≤ 0.1 (a dilute gas, where eq 58 applies)",
+            ));
+        }
+        if !(t_top > 0.0 && t_top < T_BOTTOM) {
+            return Err(InputError::range("t-top", t_top, "0 < T_t/T_b < 1"));
+        }
+        let mut s = System {
+            n,
+            density,
+            t_top,
+            mesh: 0,
+        };
+        let fit = (s.side() / s.mean_free_path()).round().max(4.0) as usize;
+        s.mesh = mesh.unwrap_or(fit);
+        if !(4..=200).contains(&s.mesh) {
+            return Err(InputError::range("mesh", s.mesh, "4 … 200 cells per side"));
+        }
+        Ok(s)
+    }
+    fn number_density(&self) -> f64 {
+        4.0 * self.density / PI
+    }
+    fn side(&self) -> f64 {
+        init::square_box_side(self.n, self.density, 1.0)
+    }
+    fn mean_free_path(&self) -> f64 {
+        theory::mean_free_path(self.density, theory::chi_henderson(self.density), 1.0)
+    }
+    fn mean_t(&self) -> f64 {
+        0.5 * (T_BOTTOM + self.t_top)
+    }
+    fn tau(&self) -> f64 {
+        thermal_relaxation_time(self.side(), self.density, self.mean_t())
+    }
+    fn collisions_in(&self, time: f64) -> u64 {
+        collisions_in(self.n, self.density, self.mean_t(), time)
+    }
+    /// Walls of a stage: thermal non-slip floor and ceiling; periodic sides ([A]) or sides at the
+    /// profile `sides` ([B]).
+    fn scene(&self, sides: Option<&[f64]>) -> Scene {
+        let l = self.side();
+        let (bottom, top) = (
+            Wall::ThermalNonSlip {
+                temperature: T_BOTTOM,
+            },
+            Wall::ThermalNonSlip {
+                temperature: self.t_top,
+            },
+        );
+        let mut scene = match sides {
+            None => Scene::new(
+                l,
+                l,
+                Walls::new(Wall::Periodic, Wall::Periodic, bottom, top),
+            ),
+            Some(profile) => {
+                let side = Wall::ProfiledNonSlip;
+                let mut s = Scene::new(l, l, Walls::new(side, side, bottom, top));
+                s.profiles[0] = profile.to_vec();
+                s.profiles[1] = profile.to_vec();
+                s
+            }
+        };
+        // algorithm cells holding about one disk each: a dilute gas would otherwise spend most of
+        // its events crossing cells of side σ
+        scene.cell_side = Some((1.0 / self.number_density().sqrt()).max(1.0));
+        scene
+    }
+}
+
+/// How long each stage runs, in collisions.
+#[derive(Clone, Copy, Debug)]
+struct Plan {
+    relax: u64,
+    blocks: usize,
+    per_block_a: u64,
+    per_block_b: u64,
+}
+
+/// One stage's measurement, pooled over its initial conditions.
+struct Stage {
+    blocks: Vec<Block>,
+    counters: Counters,
+    seconds: f64,
+}
+
+fn stage(system: &System, sides: Option<&[f64]>, plan: Plan, runs: usize, seed: u64) -> Stage {
+    let per_block = if sides.is_none() {
+        plan.per_block_a
+    } else {
+        plan.per_block_b
+    };
+    let results: Vec<_> = (0..runs as u64)
+        .into_par_iter()
+        .map(|k| {
+            let clock = Instant::now();
+            let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed + k);
+            let l = system.side();
+            let periodic = [sides.is_none(), false];
+            let r = exit_on_input_error(init::positions(
+                system.n,
+                [l, l],
+                periodic,
+                1.0,
+                init::Placement::Random,
+                &mut rng,
+            ));
+            let disks = init::disks_of_one_species(&r, 1.0, system.mean_t(), &mut rng);
+            let mut sim: Simulation = exit_on_input_error(Simulation::new(
+                &system.scene(sides),
+                &disks,
+                Free,
+                seed + k,
+            ));
+            sim.run_collisions(plan.relax, &mut ());
+            let m = exit_on_input_error(measure(
+                &mut sim,
+                [system.mesh, system.mesh],
+                plan.blocks,
+                per_block,
+            ));
+            (m.blocks, sim.counters(), clock.elapsed().as_secs_f64())
+        })
+        .collect();
+    Stage {
+        blocks: results.iter().flat_map(|r| r.0.clone()).collect(),
+        counters: results.iter().fold(Counters::default(), |a, r| a + r.1),
+        seconds: results.iter().map(|r| r.2).sum(),
+    }
+}
+
+/// What Table 5 reports for one system, and the profiles behind it.
+struct Outcome {
+    system: System,
+    a: Stage,
+    b: Stage,
+    v_slip: (f64, f64),
+    q: (f64, f64),
+    p: (f64, f64),
+    q_over_8p: (f64, f64),
+}
+
+/// Rows in the middle of the height (20 % … 80 %), away from the floor and ceiling corners.
+fn middle_rows(m: usize) -> std::ops::Range<usize> {
+    (m as f64 * 0.2).round() as usize..(m as f64 * 0.8).round() as usize
+}
+
+/// v_z of the gas in the columns next to the side walls, in the middle rows.
+fn v_slip(b: &Block) -> f64 {
+    let m = b.grid.cells[0];
+    let rows = middle_rows(b.grid.cells[1]);
+    0.5 * (b.region(0..1, rows.clone()).velocity.y + b.region(m - 1..m, rows).velocity.y)
+}
+
+/// The bulk's fields: all columns, the middle rows.
+fn bulk(b: &Block) -> engine::Fields {
+    b.region(0..b.grid.cells[0], middle_rows(b.grid.cells[1]))
+}
+
+fn run_system(system: System, args: &Args) -> (Outcome, Plan) {
+    let tau = system.tau();
+    let (relax, measure_b) = if args.quick {
+        (args.relax.min(5.0), args.measure.min(25.0))
+    } else {
+        (args.relax, args.measure)
+    };
+    let b_total = args
+        .collisions
+        .unwrap_or_else(|| system.collisions_in(measure_b * tau));
+    let blocks = args.blocks;
+    let plan = Plan {
+        relax: system.collisions_in(relax * tau),
+        blocks,
+        per_block_a: (b_total / 5).div_ceil(blocks as u64).max(1),
+        per_block_b: b_total.div_ceil(blocks as u64).max(1),
+    };
+    let a = stage(&system, None, plan, args.runs, args.seed);
+    let m = system.mesh;
+    let profile: Vec<f64> = (0..m)
+        .map(|k| over(&a.blocks, |b| b.row(k).temperature).0)
+        .collect();
+    let b = stage(&system, Some(&profile), plan, args.runs, args.seed + 1000);
+    let q = over(&b.blocks, |b| bulk(b).heat_flux().y);
+    let p = over(&b.blocks, |b| bulk(b).pressure());
+    let outcome = Outcome {
+        system,
+        v_slip: over(&b.blocks, v_slip),
+        q,
+        p,
+        q_over_8p: over(&b.blocks, |b| {
+            let f = bulk(b);
+            f.heat_flux().y / (8.0 * f.pressure())
+        }),
+        a,
+        b,
+    };
+    (outcome, plan)
+}
+
+fn write_system(o: &Outcome, dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    let grid = o.b.blocks[0].grid;
+    let m = grid.cells[1];
+    let wall_v = |k: usize| {
+        over(&o.b.blocks, |b| {
+            let mx = b.grid.cells[0];
+            0.5 * (b.cell(0, k).velocity.y + b.cell(mx - 1, k).velocity.y)
+        })
+    };
+    let rows: Vec<Vec<f64>> = (0..m)
+        .map(|k| {
+            let (v, ve) = wall_v(k);
+            let (t, te) = over(&o.a.blocks, |b| b.row(k).temperature);
+            let (tb, tbe) = over(&o.b.blocks, |b| b.row(k).temperature);
+            vec![grid.centre(1, k), t, te, v, ve, tb, tbe]
+        })
+        .collect();
+    write_csv(
+        dir,
+        "profile.csv",
+        &[
+            "z",
+            "T",
+            "T_stderr",
+            "v_z_wall",
+            "v_z_wall_stderr",
+            "T_B",
+            "T_B_stderr",
+        ],
+        &rows,
+    )?;
+    // v_z across the box, in the middle rows: slip down along the walls, return flow up the middle
+    let mx = grid.cells[0];
+    let across: Vec<Vec<f64>> = (0..mx)
+        .map(|ix| {
+            let (v, e) = over(&o.b.blocks, |b| {
+                b.region(ix..ix + 1, middle_rows(m)).velocity.y
+            });
+            vec![grid.centre(0, ix), v, e]
+        })
+        .collect();
+    write_csv(
+        dir,
+        "velocity_across.csv",
+        &["x", "v_z", "v_z_stderr"],
+        &across,
+    )?;
+    write_profile(dir, "rows_A.csv", 1, &o.a.blocks)?;
+    write_cells(dir, "cells_B.csv", &o.b.blocks)?;
+    let l = grid.size[0];
+    Chart {
+        title: format!(
+            "v_z across the box, rows at 20–80 % of the height (N = {}, n = {:.3})",
+            o.system.n,
+            o.system.number_density()
+        ),
+        x_label: "x (σ)".into(),
+        y_label: "v_z (σ √(k_BT_b/m))".into(),
+        series: vec![
+            Series::data(
+                "measured [B]",
+                across.iter().map(|r| (r[0], r[1])).collect(),
+                Some(across.iter().map(|r| r[2]).collect()),
+            ),
+            Series::line(
+                "−q/(8p), eq 58 (at the walls)",
+                vec![(0.0, -o.q_over_8p.0), (l, -o.q_over_8p.0)],
+            ),
+            Series::line("0", vec![(0.0, 0.0), (l, 0.0)]),
+        ],
+    }
+    .write(dir, "velocity_across")?;
+    Chart {
+        title: "Temperature profile of [A], imposed on the side walls of [B]".into(),
+        x_label: "z (σ)".into(),
+        y_label: "k_BT/k_BT_b".into(),
+        series: vec![
+            Series::data(
+                "[A], periodic sides",
+                rows.iter().map(|r| (r[0], r[1])).collect(),
+                Some(rows.iter().map(|r| r[2]).collect()),
+            ),
+            Series::data(
+                "[B], rows over the whole width",
+                rows.iter().map(|r| (r[0], r[5])).collect(),
+                Some(rows.iter().map(|r| r[6]).collect()),
+            ),
+        ],
+    }
+    .write(dir, "temperature")?;
+    FieldMap {
+        title: format!("Thermal slip (Fig. 7 left), N = {}", o.system.n),
+        grid,
+        scalar_label: "k_BT/k_BT_b".into(),
+        scalar: cell_means(&o.b.blocks, |f| f.temperature),
+        arrow_label: "velocity".into(),
+        arrows: {
+            let vx = cell_means(&o.b.blocks, |f| f.velocity.x);
+            let vy = cell_means(&o.b.blocks, |f| f.velocity.y);
+            vx.iter().zip(&vy).map(|(&x, &y)| Vec2::new(x, y)).collect()
+        },
+    }
+    .write(dir, "velocity_field")?;
+    Ok(())
+}
+
+fn headline(x: (f64, f64), reference: Option<f64>, source: &str) -> Headline {
+    Headline {
+        value: x.0,
+        stderr: Some(x.1),
+        reference,
+        source: source.into(),
+    }
+}
+
+/// Table 5's numbers for the system, |v_z| = 0.015 ± 0.002 and |q/8p| = 0.016 ± 0.003 (N = 1444), and
+/// 0.014 ± 0.003, 0.020 ± 0.001 (N = 8100).
+fn notes_row(n: usize) -> Option<(f64, f64)> {
+    match n {
+        1444 => Some((0.015, 0.016)),
+        8100 => Some((0.014, 0.020)),
+        _ => None,
+    }
+}
+
+fn summarize(s: &mut Summary, o: &Outcome, suffix: &str) {
+    let notes = notes_row(o.system.n);
+    s.result(
+        &format!("v_slip{suffix}"),
+        headline(
+            o.v_slip,
+            Some(-o.q_over_8p.0),
+            "v_z in the mesh columns next to the side walls, rows at 20–80 % of the height; reference: −q/(8p) (eq 58); block errors",
+        ),
+    );
+    s.result(
+        &format!("q_over_8p{suffix}"),
+        headline(
+            o.q_over_8p,
+            notes.map(|r| r.1),
+            "q_z/(8p) in the bulk of [B] (rows at 20–80 % of the height); reference: Table 5's |q/8p|",
+        ),
+    );
+    s.result(
+        &format!("v_slip_magnitude{suffix}"),
+        headline(
+            (o.v_slip.0.abs(), o.v_slip.1),
+            notes.map(|r| r.0),
+            "|v_z| next to the side walls; reference: Table 5's |v_z|",
+        ),
+    );
+    s.result(
+        &format!("pressure{suffix}"),
+        headline(o.p, None, "p = tr P/2 in the bulk of [B]"),
+    );
+    s.result(
+        &format!("q{suffix}"),
+        headline(o.q, None, "q_z in the bulk of [B]"),
+    );
+}
+
+fn check(args: &Args) -> Result<(), InputError> {
+    if !(1..=256).contains(&args.runs) {
+        return Err(InputError::range("runs", args.runs, "1 … 256"));
+    }
+    if !(2..=1000).contains(&args.blocks) {
+        return Err(InputError::range("blocks", args.blocks, "2 … 1000"));
+    }
+    if !(0.0..=1e4).contains(&args.relax) {
+        return Err(InputError::range(
+            "relax",
+            args.relax,
+            "0 … 10000 relaxation times",
+        ));
+    }
+    if !(args.measure > 0.0 && args.measure <= 1e5) {
+        return Err(InputError::range(
+            "measure",
+            args.measure,
+            "0 < x ≤ 100000 relaxation times",
+        ));
+    }
+    if args.collisions == Some(0) {
+        return Err(InputError::range("collisions", 0, "≥ 1"));
+    }
+    Ok(())
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Args = parse_args();
+    exit_on_input_error(check(&args));
+    let density = args.density.unwrap_or(PI / 4.0 * 0.05);
+    let n = args.n;
+    let mut systems = vec![exit_on_input_error(System::new(
+        n, density, args.t_top, args.mesh,
+    ))];
+    if args.table5 {
+        let big = if args.quick { 900 } else { 8100 };
+        systems.push(exit_on_input_error(System::new(
+            big,
+            PI / 4.0 * 0.01,
+            args.t_top,
+            args.mesh,
+        )));
+    }
+    let clock = Instant::now();
+    let outcomes: Vec<(Outcome, Plan)> = systems.iter().map(|&s| run_system(s, &args)).collect();
+    let wall = clock.elapsed().as_secs_f64();
+    let mut summary = Summary::default();
+    let first = &outcomes[0].0.system;
+    summary.input("n", first.n);
+    summary.input("density", first.density);
+    summary.input("number_density", first.number_density());
+    summary.input("t_bottom", T_BOTTOM);
+    summary.input("t_top", args.t_top);
+    summary.input("mesh", first.mesh);
+    summary.input("relax_tau", args.relax);
+    summary.input("measure_tau", args.measure);
+    summary.input("runs", args.runs);
+    summary.input("blocks", args.blocks);
+    summary.input("table5", args.table5);
+    summary.input("seed", args.seed);
+    summary.input("quick", args.quick);
+    let total = outcomes
+        .iter()
+        .flat_map(|(o, _)| [o.a.counters, o.b.counters])
+        .fold(Counters::default(), |a, c| a + c);
+    let cpu: f64 = outcomes
+        .iter()
+        .map(|(o, _)| o.a.seconds + o.b.seconds)
+        .sum();
+    summary.run("collisions", total.collisions);
+    summary.run("wall_hits", total.wall_hits);
+    summary.run("cell_crossings", total.crossings);
+    summary.run("wall_seconds", wall);
+    summary.run("cpu_seconds", cpu);
+    summary.run("collisions_per_second", total.collisions as f64 / cpu);
+    summary.run(
+        "note",
+        "counts and seconds cover both stages, relaxation included, of every system and initial condition; rates per core",
+    );
+    let mut table = Vec::new();
+    println!("thermal slip, T_t/T_b = {}:", args.t_top);
+    for (k, (o, plan)) in outcomes.iter().enumerate() {
+        // the first system writes into the output folder, the second into a folder of its own
+        let dir = if k == 0 {
+            args.out.clone()
+        } else {
+            args.out.join(format!("n{}", o.system.n))
+        };
+        write_system(o, &dir)?;
+        summarize(&mut summary, o, if k == 0 { "" } else { "_8100" });
+        summary.run(
+            &format!("collisions_per_block_B_n{}", o.system.n),
+            plan.per_block_b,
+        );
+        summary.run(&format!("tau_n{}", o.system.n), o.system.tau());
+        let ell = o.system.mean_free_path();
+        table.push(vec![
+            o.system.n as f64,
+            o.system.number_density(),
+            args.t_top,
+            ell,
+            o.system.side(),
+            o.v_slip.0,
+            o.v_slip.1,
+            o.q_over_8p.0,
+            o.q_over_8p.1,
+            o.p.0,
+            o.q.0,
+        ]);
+        println!(
+            "  N = {:5}, n = {:.3}, ℓ = {:.1}, L = {:.0}, {} × {} mesh: v_z = {:+.4} ± {:.4} against −q/(8p) = {:+.4} ± {:.4} (p = {:.5}, q = {:.5}); notes: {}",
+            o.system.n,
+            o.system.number_density(),
+            ell,
+            o.system.side(),
+            o.system.mesh,
+            o.system.mesh,
+            o.v_slip.0,
+            o.v_slip.1,
+            -o.q_over_8p.0,
+            o.q_over_8p.1,
+            o.p.0,
+            o.q.0,
+            notes_row(o.system.n).map_or("—".into(), |r| format!(
+                "|v_z| = {}, |q/8p| = {}",
+                r.0, r.1
+            ))
+        );
+    }
+    write_csv(
+        &args.out,
+        "table5.csv",
+        &[
+            "n",
+            "number_density",
+            "t_top",
+            "mean_free_path",
+            "l",
+            "v_z",
+            "v_z_stderr",
+            "q_over_8p",
+            "q_over_8p_stderr",
+            "p",
+            "q",
+        ],
+        &table,
+    )?;
+    let path = summary.write(&args.out)?;
+    println!(
+        "{} collisions in {:.1} s; wrote {} and profile.csv, table5.csv, plots",
+        total.collisions,
+        wall,
+        path.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,40 @@
+//! What the CLI tests share: running a binary as a user does, reading what it wrote, and checking
+//! that bad input is refused with one line and exit code 2, leaving nothing behind.
+#![allow(dead_code)] // each test file uses the helpers it needs
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+pub fn run(bin: &str, args: &[&str]) -> Output {
+    Command::new(bin).args(args).output().expect("runs")
+}
+
+pub fn quick(bin: &str, extra: &[&str], dir: &Path) -> serde_json::Value {
+    let mut args = vec!["--quick", "--out", dir.to_str().unwrap()];
+    args.extend(extra);
+    let out = run(bin, &args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+pub fn header(dir: &Path, file: &str) -> String {
+    let text = std::fs::read_to_string(dir.join(file)).unwrap();
+    text.lines().next().unwrap().to_string()
+}
+
+pub fn assert_refused(bin: &str, args: &[&str], flag: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let out_dir = dir.path().join("out");
+    let mut all = args.to_vec();
+    all.extend(["--out", out_dir.to_str().unwrap()]);
+    let out = run(bin, &all);
+    assert_eq!(out.status.code(), Some(2), "{args:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
+    assert!(err.contains(flag), "{err} should name {flag}");
+    assert!(!out_dir.exists(), "nothing written for {args:?}");
+}

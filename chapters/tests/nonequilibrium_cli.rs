@@ -1,0 +1,115 @@
+//! The `conduction` and `thermal-slip` binaries as a user runs them: outputs, headline keys, CSV
+//! columns, the physics their quick runs can already show, and one-line errors with exit code 2.
+
+mod common;
+use common::{assert_refused, header, quick};
+use serde_json::Value;
+
+fn value(s: &Value, key: &str) -> (f64, f64) {
+    let r = &s["results"][key];
+    (
+        r["value"]
+            .as_f64()
+            .unwrap_or_else(|| panic!("results.{key}")),
+        r["stderr"].as_f64().unwrap_or(f64::NAN),
+    )
+}
+
+#[test]
+fn conduction_balances_the_heat_and_reports_the_conductivity() {
+    let bin = env!("CARGO_BIN_EXE_conduction");
+    let dir = tempfile::tempdir().unwrap();
+    let s = quick(bin, &[], dir.path());
+    // the energy the floor gives and the ceiling takes is the energy through the bulk
+    let q = value(&s, "q_bulk");
+    assert!(q.0 > 0.0, "heat flows up from the hot floor");
+    for wall in ["q_wall_bottom", "q_wall_top"] {
+        let w = value(&s, wall);
+        let sigma = (q.1 * q.1 + w.1 * w.1).sqrt();
+        assert!(
+            (w.0 - q.0).abs() < 4.0 * sigma,
+            "{wall} {w:?} against {q:?}"
+        );
+    }
+    // the walls' temperature jumps shrink the bulk difference, by about what the hit rates say
+    let dt = value(&s, "dT_ratio");
+    assert!(dt.0 > 0.6 && dt.0 < 0.95, "{dt:?}");
+    let jumps = value(&s, "dT_ratio_jumps");
+    assert!((jumps.0 - dt.0).abs() < 0.06, "{jumps:?} against {dt:?}");
+    // Enskog's conductivity is right to ~10 %; the quick run's error bar is a few per cent
+    let k = value(&s, "k_ratio");
+    assert!((k.0 - 1.05).abs() < 0.15 && k.1 < 0.1, "{k:?}");
+    assert!(s["run"]["collisions_per_second"].as_f64().unwrap() > 0.0);
+    assert!(
+        header(dir.path(), "profiles.csv")
+            .starts_with("z,rho_A,rho_A_stderr,T,T_stderr,p,p_stderr,eos_ratio")
+    );
+    let h = header(dir.path(), "profiles.csv");
+    for col in ["eos_ratio", "rho_A_navier_stokes", "T_navier_stokes"] {
+        assert!(h.contains(col), "{col} in {h}");
+    }
+    for f in [
+        "profiles.png",
+        "profiles.svg",
+        "relaxation.png",
+        "temperature_map.png",
+        "rows.csv",
+        "cells.csv",
+    ] {
+        assert!(dir.path().join(f).exists(), "{f}");
+    }
+    assert_refused(bin, &["--ct", "1.2"], "ct");
+    assert_refused(bin, &["--fr", "-1"], "fr");
+    assert_refused(bin, &["--density", "0.95"], "density");
+    assert_refused(bin, &["--n", "0"], "n");
+    assert_refused(bin, &["--mesh", "1"], "mesh");
+    assert_refused(bin, &["--runs", "0"], "runs");
+    assert_refused(bin, &["--sweep", "ct", "--values", "0.5,1.5"], "ct");
+    assert_refused(bin, &["--sweep", "temperature"], "sweep");
+}
+
+#[test]
+fn conduction_sweeps_write_their_table() {
+    let bin = env!("CARGO_BIN_EXE_conduction");
+    let dir = tempfile::tempdir().unwrap();
+    let s = quick(
+        bin,
+        &["--sweep", "ct", "--values", "0.3,0.6", "--runs", "2"],
+        dir.path(),
+    );
+    assert!(value(&s, "k_ratio").0 > 0.8);
+    let text = std::fs::read_to_string(dir.path().join("sweep.csv")).unwrap();
+    assert!(text.starts_with("n,density,fr,ct,ct_star"));
+    assert_eq!(text.lines().count(), 3, "a header and two states");
+    assert!(dir.path().join("ratio_vs_ct.png").exists());
+}
+
+#[test]
+fn thermal_slip_flows_towards_the_hot_wall() {
+    let bin = env!("CARGO_BIN_EXE_thermal-slip");
+    let dir = tempfile::tempdir().unwrap();
+    let s = quick(bin, &[], dir.path());
+    let q8p = value(&s, "q_over_8p");
+    assert!(q8p.0 > 0.0, "heat flows up from the hot floor");
+    // the gas next to the side walls moves down, towards the hot floor, at about q/(8p) (eq 58)
+    let v = value(&s, "v_slip");
+    assert!(v.0 < 0.0, "{v:?}");
+    assert!(
+        (v.0 + q8p.0).abs() < 4.0 * v.1 + 0.3 * q8p.0,
+        "{v:?} against −{q8p:?}"
+    );
+    assert!(value(&s, "pressure").0 > 0.0);
+    assert!(header(dir.path(), "profile.csv").starts_with("z,T,T_stderr,v_z_wall"));
+    for f in [
+        "velocity_field.png",
+        "velocity_across.png",
+        "temperature.png",
+        "table5.csv",
+    ] {
+        assert!(dir.path().join(f).exists(), "{f}");
+    }
+    assert_refused(bin, &["--t-top", "1.5"], "t-top");
+    assert_refused(bin, &["--density", "0.3"], "density");
+    assert_refused(bin, &["--blocks", "1"], "blocks");
+    assert_refused(bin, &["--measure", "0"], "measure");
+}
