@@ -79,6 +79,10 @@ struct Args {
     /// Blocks per initial condition, for the error bars.
     #[arg(long, default_value_t = 10)]
     blocks: usize,
+    /// Read --fr as Fr* = m g L_Z/(k_B ΔT*), on the bulk temperature difference (the notes' Figs 9–10):
+    /// a short pilot run measures ΔT*/ΔT and sets g. The density sweep always holds Fr* = H(ρ̄_A).
+    #[arg(long)]
+    fr_star: bool,
     /// A study of the conductivity ratio instead of one state.
     #[arg(long, value_enum)]
     sweep: Option<Sweep>,
@@ -461,6 +465,21 @@ fn study(state: State, plan: Plan, args: &Args, seed: u64) -> Outcome {
     Outcome::new(state, runs)
 }
 
+/// The state whose Fr* = g L/ΔT* is `state.fr`: a pilot run of one initial condition (5 τ of
+/// relaxation, 5 τ measured) gives ΔT*/ΔT at the requested g, and Fr = Fr* ΔT*/ΔT.
+fn with_fr_star(state: State, args: &Args, seed: u64) -> State {
+    let pilot = Plan {
+        relax: state.collisions_in(5.0 * state.tau()),
+        blocks: 4,
+        per_block: state.collisions_in(1.25 * state.tau()),
+    };
+    let o = Outcome::new(state, vec![run(&state, pilot, args.mesh, seed + 1_000_000)]);
+    State {
+        fr: state.fr * o.dt_ratio().0,
+        ..state
+    }
+}
+
 fn plan_for(state: &State, args: &Args) -> Plan {
     let tau = state.tau();
     let (relax, measure) = if args.quick {
@@ -643,7 +662,7 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
         Series::line(label, ns.z.iter().copied().zip(v.iter().copied()).collect())
     };
     let title = format!(
-        "N = {}, mean ρ_A = {}, Fr = {}, C_t = {}",
+        "N = {}, mean ρ_A = {}, Fr = {:.3}, C_t = {}",
         o.state.n, o.state.density, o.state.fr, o.state.ct
     );
     Panels {
@@ -844,7 +863,7 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
     let path = summary.write(dir)?;
     let (kr, dtr) = (o.k_ratio(), o.dt_ratio());
     println!(
-        "conduction, N = {}, ρ̄_A = {}, Fr = {}, C_t = {}: {} runs, {} collisions in {:.1} s",
+        "conduction, N = {}, ρ̄_A = {}, Fr = {:.3}, C_t = {}: {} runs, {} collisions in {:.1} s",
         o.state.n,
         o.state.density,
         o.state.fr,
@@ -916,6 +935,10 @@ fn inputs(s: &mut Summary, args: &Args, state: &State, plan: Plan) {
     s.input("n", state.n);
     s.input("density", state.density);
     s.input("fr", state.fr);
+    s.input(
+        "fr_star_requested",
+        args.fr_star || args.sweep == Some(Sweep::Density),
+    );
     s.input("ct", state.ct);
     s.input("t_bottom", T_BOTTOM);
     s.input("mesh", args.mesh);
@@ -1122,10 +1145,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ct: args.ct,
     };
     exit_on_input_error(check(&args, &base));
+    let fr_star = args.fr_star || args.sweep == Some(Sweep::Density);
+    let settle = |s: State| {
+        if fr_star {
+            with_fr_star(s, &args, args.seed)
+        } else {
+            s
+        }
+    };
     match args.sweep {
         None => {
-            let plan = plan_for(&base, &args);
-            let o = study(base, plan, &args, args.seed);
+            let state = settle(base);
+            let plan = plan_for(&state, &args);
+            let o = study(state, plan, &args, args.seed);
             write_state(&o, plan, &args)
         }
         Some(sweep) => {
@@ -1140,7 +1172,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
             let outcomes: Vec<Outcome> = states
                 .iter()
-                .map(|s| study(*s, plan_for(s, &args), &args, args.seed))
+                .map(|&s| {
+                    let s = settle(s);
+                    study(s, plan_for(&s, &args), &args, args.seed)
+                })
                 .collect();
             write_sweep(sweep, &outcomes, &args, plan_for(&states[0], &args))
         }
