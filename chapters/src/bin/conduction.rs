@@ -200,6 +200,7 @@ fn build<F: Flight>(state: &State, flight: F, seed: u64) -> Result<Simulation<F>
     Simulation::new(&Scene::new(l, l, walls), &disks, flight, seed)
 }
 
+// ANCHOR: run
 fn run_with<F: Flight>(state: &State, plan: Plan, mesh: usize, flight: F, seed: u64) -> Run {
     let clock = Instant::now();
     let mut sim = exit_on_input_error(build(state, flight, seed));
@@ -226,6 +227,8 @@ fn run_with<F: Flight>(state: &State, plan: Plan, mesh: usize, flight: F, seed: 
         seconds: clock.elapsed().as_secs_f64(),
     }
 }
+
+// ANCHOR_END: run
 
 fn run(state: &State, plan: Plan, mesh: usize, seed: u64) -> Run {
     let g = state.g();
@@ -288,6 +291,7 @@ struct Measures {
     hits: [f64; 2],
 }
 
+// ANCHOR: measures
 fn measures(b: &Block) -> Measures {
     let grid = b.grid;
     let m = grid.cells[1];
@@ -326,6 +330,8 @@ fn measures(b: &Block) -> Measures {
         hits: [bottom.hits, top.hits],
     }
 }
+
+// ANCHOR_END: measures
 
 /// Mean and standard error over blocks of a quantity.
 fn stat(ms: &[Measures], f: impl Fn(&Measures) -> f64) -> (f64, f64) {

@@ -237,6 +237,7 @@ struct Outcome {
     q_over_8p: (f64, f64),
 }
 
+// ANCHOR: slip
 /// Rows in the middle of the height (20 % … 80 %), away from the floor and ceiling corners.
 fn middle_rows(m: usize) -> std::ops::Range<usize> {
     (m as f64 * 0.2).round() as usize..(m as f64 * 0.8).round() as usize
@@ -253,6 +254,8 @@ fn v_slip(b: &Block) -> f64 {
 fn bulk(b: &Block) -> engine::Fields {
     b.region(0..b.grid.cells[0], middle_rows(b.grid.cells[1]))
 }
+
+// ANCHOR_END: slip
 
 fn run_system(system: System, args: &Args) -> (Outcome, Plan) {
     let tau = system.tau();
