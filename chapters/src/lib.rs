@@ -1,6 +1,7 @@
 //! What every chapter binary shares: writing its outputs the same way (DESIGN.md, "Output of every
 //! chapter binary") and turning input errors into one line and exit code 2.
 
+pub mod checkpoint;
 pub mod fields;
 pub mod output;
 pub mod plot;
@@ -29,4 +30,14 @@ pub fn parse_args<A: clap::Parser>() -> A {
         );
         std::process::exit(2)
     })
+}
+
+/// Whether the flag with id `id` (its long name with `_` for `-`) was given on the command line, as
+/// opposed to taking its default.
+pub fn given_on_command_line<A: clap::CommandFactory>(id: &str) -> bool {
+    A::command()
+        .try_get_matches()
+        .ok()
+        .and_then(|m| m.value_source(id))
+        .is_some_and(|s| s == clap::parser::ValueSource::CommandLine)
 }

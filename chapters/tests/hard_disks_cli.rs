@@ -125,3 +125,181 @@ fn bad_input_exits_2_with_one_line_naming_the_flag_and_writes_nothing() {
     assert_eq!(out.status.code(), Some(2));
     assert_eq!(String::from_utf8_lossy(&out.stderr).lines().count(), 1);
 }
+
+fn results(dir: &std::path::Path) -> serde_json::Value {
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    s["results"].clone()
+}
+
+#[test]
+fn a_checkpointed_and_resumed_run_is_bit_for_bit_the_uninterrupted_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let (whole, first, second) = (
+        dir.path().join("whole"),
+        dir.path().join("first"),
+        dir.path().join("second"),
+    );
+    let file = dir.path().join("run.ckpt");
+    let s = |p: &std::path::Path| p.to_str().unwrap().to_string();
+    let ok = |args: &[String]| {
+        let a: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = hard_disks(&a);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    let common = ["--n", "400", "--relax", "5"].map(String::from);
+    let mut a = common.to_vec();
+    a.extend(
+        [
+            "--collisions",
+            "240000",
+            "--blocks",
+            "6",
+            "--out",
+            &s(&whole),
+        ]
+        .map(String::from),
+    );
+    ok(&a);
+    let mut b = common.to_vec();
+    b.extend(
+        [
+            "--collisions",
+            "120000",
+            "--blocks",
+            "3",
+            "--out",
+            &s(&first),
+        ]
+        .map(String::from),
+    );
+    b.extend(["--checkpoint".to_string(), s(&file)]);
+    ok(&b);
+    ok(&[
+        "--resume",
+        &s(&file),
+        "--collisions",
+        "240000",
+        "--out",
+        &s(&second),
+    ]
+    .map(String::from));
+    assert_eq!(results(&whole), results(&second));
+    assert_eq!(
+        std::fs::read(whole.join("speeds.csv")).unwrap(),
+        std::fs::read(second.join("speeds.csv")).unwrap()
+    );
+    // a damaged or cut checkpoint is refused, naming what is wrong
+    let bytes = std::fs::read(&file).unwrap();
+    for (damaged, what) in [
+        (bytes[..bytes.len() / 2].to_vec(), "truncated"),
+        (
+            {
+                let mut b = bytes.clone();
+                let k = b.len() - 100;
+                b[k] ^= 1;
+                b
+            },
+            "checksum",
+        ),
+    ] {
+        let bad = dir.path().join("bad.ckpt");
+        std::fs::write(&bad, damaged).unwrap();
+        let out = hard_disks(&[
+            "--resume",
+            bad.to_str().unwrap(),
+            "--out",
+            &s(&dir.path().join("x")),
+        ]);
+        assert_eq!(out.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains(what) && err.trim().lines().count() == 1,
+            "{err}"
+        );
+        assert!(!dir.path().join("x").exists());
+    }
+    // the saved run fixes its own parameters
+    let out = hard_disks(&[
+        "--resume",
+        &s(&file),
+        "--density",
+        "0.3",
+        "--out",
+        &s(&dir.path().join("y")),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--density"));
+}
+
+#[test]
+fn ctrl_c_saves_the_run_and_resuming_finishes_it_as_if_uninterrupted() {
+    let dir = tempfile::tempdir().unwrap();
+    let (whole, rest) = (dir.path().join("whole"), dir.path().join("rest"));
+    let file = dir.path().join("int.ckpt");
+    let args = |out: &std::path::Path| {
+        vec![
+            "--n".to_string(),
+            "2000".into(),
+            "--relax".into(),
+            "2".into(),
+            "--collisions".into(),
+            "40000000".into(),
+            "--blocks".into(),
+            "400".into(),
+            "--out".into(),
+            out.to_str().unwrap().into(),
+        ]
+    };
+    let child = Command::new(env!("CARGO_BIN_EXE_hard-disks"))
+        .args(args(&dir.path().join("interrupted")))
+        .args(["--checkpoint", file.to_str().unwrap()])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let kill = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(130),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--resume"));
+    assert!(
+        !dir.path().join("interrupted").join("summary.json").exists(),
+        "no partial result"
+    );
+    // finish a shorter run both ways: 30 blocks of 100 000
+    let resumed = hard_disks(&[
+        "--resume",
+        file.to_str().unwrap(),
+        "--collisions",
+        "3000000",
+        "--out",
+        rest.to_str().unwrap(),
+    ]);
+    let uninterrupted = {
+        let mut a = args(&whole);
+        a[5] = "3000000".into();
+        a[7] = "30".into();
+        let a: Vec<&str> = a.iter().map(String::as_str).collect();
+        hard_disks(&a)
+    };
+    // the interruption may come later than 30 blocks on a fast machine; then the resume is refused
+    if resumed.status.success() {
+        assert!(uninterrupted.status.success());
+        assert_eq!(results(&whole), results(&rest));
+    } else {
+        assert!(String::from_utf8_lossy(&resumed.stderr).contains("saved run has measured"));
+    }
+}

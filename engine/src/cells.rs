@@ -5,6 +5,7 @@
 //! at its cell-crossing event, so round-off in a position can never put it in two cells or none.
 //! Each cell holds an intrusive doubly linked list of its disks (O(1) insertion and removal, no
 //! allocation).
+use serde::{Deserialize, Serialize};
 
 use crate::error::InputError;
 use crate::vec2::Vec2;
@@ -12,7 +13,7 @@ use crate::vec2::Vec2;
 const NONE: u32 = u32::MAX;
 
 /// The grid of cells and the lists of disks in each.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Cells {
     /// Number of cells along x and y.
     pub m: [usize; 2],
@@ -28,7 +29,7 @@ pub struct Cells {
 
 /// A cell next to a given one, with the shift to add to positions of its disks so that they are seen
 /// from the given cell across a periodic boundary.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct Neighbour {
     /// Cell index.
     pub cell: usize,

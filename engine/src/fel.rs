@@ -11,11 +11,12 @@
 //!
 //! The queue sits behind [`EventQueue`] so that other strategies can be measured on the same scene;
 //! [`LinearScan`] is the slow, obviously right reference every queue is tested against.
+use serde::{Deserialize, Serialize};
 
 use crate::walls::Side;
 
 /// What a predicted event is with.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Target {
     /// Another disk, and its collision counter when the event was predicted.
     Disk {
@@ -36,7 +37,7 @@ pub enum Target {
 const CODE_BASE: u32 = u32::MAX - 16;
 
 /// A predicted event of one disk, packed in 16 bytes (time, partner code, partner counter).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Event {
     /// When, on the simulation's clock.
     pub time: f64,
@@ -90,7 +91,7 @@ pub const MAX_DISKS: usize = CODE_BASE as usize;
 /// Nothing is lost: every dropped event lies at or after the horizon, and the fresh prediction at the
 /// horizon finds whichever of them are still valid. With the default capacity overflow is rare
 /// (counted in the simulation's counters).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct EventLists {
     capacity: usize,
     slots: Vec<Event>,
@@ -257,7 +258,7 @@ pub trait EventQueue {
 
 /// The complete binary tree of the notes (Fig. 3): n leaves at array positions n … 2n − 1, internal
 /// node k holding the winner of its children 2k and 2k + 1, the root at position 1.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Cbt {
     n: usize,
     nodes: Vec<(f64, u32)>,
@@ -316,7 +317,7 @@ fn winner(a: (f64, u32), b: (f64, u32)) -> (f64, u32) {
 }
 
 /// The reference queue: a plain array scanned in full at every peek. O(N), obviously right.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct LinearScan {
     times: Vec<f64>,
 }
@@ -349,14 +350,14 @@ impl EventQueue for LinearScan {
 /// place; `peek` drops entries whose time is no longer their leaf's. The usual alternative to the CBT
 /// in event-driven codes, kept for comparison (the `bench` binary). Stale entries are purged by
 /// rebuilding the heap when they outnumber the live leaves three to one.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct LazyHeap {
     times: Vec<f64>,
     heap: std::collections::BinaryHeap<HeapEntry>,
 }
 
 /// A heap entry ordered so that the max-heap pops the earliest time, then the lowest leaf.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 struct HeapEntry {
     time: f64,
     leaf: u32,
@@ -440,7 +441,7 @@ impl EventQueue for LazyHeap {
 /// for bucket by bucket from the last one returned, within one "year" of B buckets; when that finds
 /// nothing, a full scan does. The width is re-estimated at every rebuild (when stale entries
 /// outnumber live ones three to one) as three mean gaps between the live times.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Calendar {
     times: Vec<f64>,
     buckets: Vec<Vec<(f64, u32)>>,

@@ -2,6 +2,7 @@
 //!
 //! The law of flight is a type parameter of the simulation, so a scene without gravity carries no trace
 //! of it on the hot path: [`Free`] is a zero-sized type whose methods compile to the straight-line forms.
+use serde::{Deserialize, Serialize};
 
 use crate::prediction::{fall_time, linear_exit_time, rise_time};
 use crate::vec2::Vec2;
@@ -19,7 +20,7 @@ pub trait Flight: Copy + Send + Sync + 'static {
 }
 
 /// Straight-line flight: no external field.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 pub struct Free;
 
 impl Flight for Free {
@@ -40,7 +41,7 @@ impl Flight for Free {
 }
 
 /// Parabolic flight under a uniform acceleration `g > 0` pointing to −y.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct Gravity {
     /// Acceleration of gravity (positive; it points to −y).
     pub g: f64,

@@ -24,6 +24,7 @@
 //! The sums are closed into [`Block`]s; [`Block::region`] turns a block into the local fields of
 //! [`Fields`] (number and area density, velocity, co-moving temperature, pressure tensor and heat flux,
 //! kinetic and collisional parts kept apart), for one cell or any rectangle of cells such as a row.
+use serde::{Deserialize, Serialize};
 
 use crate::error::InputError;
 use crate::fel::EventQueue;
@@ -39,7 +40,7 @@ use std::ops::{Add, AddAssign, Range};
 
 /// Time integrals over one mesh cell of sums over the particles in it (per unit time and area once
 /// divided by the block's duration and the cell's area).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct CellSums {
     /// ∫ N dt: particle-time.
     pub time: f64,
@@ -77,7 +78,7 @@ impl Add for CellSums {
 
 /// What went across one mesh face in the positive direction (+x for a vertical face, +y for a
 /// horizontal one) during a block; what went the other way counts negative.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct FaceSums {
     /// Net number of crossings.
     pub crossings: f64,
@@ -136,7 +137,7 @@ impl FaceSums {
 }
 
 /// What one segment of a box wall exchanged with the disks during a block (given to the disks).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct WallSums {
     /// Number of hits.
     pub hits: f64,
@@ -211,7 +212,7 @@ impl Fields {
 }
 
 /// The shape of the mesh: cells per axis over an `lx × ly` box, and which axes are periodic.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Grid {
     /// Number of mesh cells along x and y.
     pub cells: [usize; 2],
@@ -275,7 +276,7 @@ impl Grid {
 }
 
 /// The sums of one block of the measurement, and its duration.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Block {
     /// Shape of the mesh.
     pub grid: Grid,
@@ -420,7 +421,7 @@ pub fn over_blocks(blocks: &[Block], f: impl Fn(&Block) -> f64) -> (f64, Option<
 }
 
 /// Mass and area of a disk's species, and its share of the stepped potential energy.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 struct Body {
     mass: f64,
     area: f64,
@@ -428,7 +429,7 @@ struct Body {
 }
 
 /// The observation mesh: an [`Observer`] that accumulates the current block.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Mesh<F: Flight> {
     flight: F,
     bodies: Vec<Body>,

@@ -6,6 +6,7 @@
 //! positions along known flights, so time averages integrated over the flights are exact (eq 10), and
 //! sums over the exchanges are the integrated fluxes of eq 11. The observer is a type parameter: the
 //! unit observer `()` compiles to nothing.
+use serde::{Deserialize, Serialize};
 
 use crate::particles::Particle;
 use crate::vec2::Vec2;
@@ -48,7 +49,7 @@ impl Observer for () {}
 
 /// Time-weighted histogram of disk speeds: each bin accumulates the particle-time spent at speeds in
 /// it. Exact for straight flights (speed constant between events); not for flights under gravity.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct SpeedHistogram {
     /// Bin width.
     pub width: f64,

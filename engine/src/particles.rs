@@ -3,11 +3,12 @@
 //! Particles are updated lazily (notes Fig. 2, step 2): each stores the time `t` at which its position
 //! and velocity are exact, and is moved to the present only when one of its events, or a measurement,
 //! needs it.
+use serde::{Deserialize, Serialize};
 
 use crate::vec2::Vec2;
 
 /// A kind of disk: its mass and diameter.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Species {
     /// Mass m.
     pub mass: f64,
@@ -24,7 +25,7 @@ impl Species {
 }
 
 /// One disk, as the event loop sees it. Kept small and contiguous: the loop touches little else.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct Particle {
     /// Position at time `t`.
     pub r: Vec2,

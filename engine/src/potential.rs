@@ -8,13 +8,14 @@
 //! centres changes, with the reduced mass μ. If ½μv_r² > ΔU the pair crosses, with
 //! ½μv_r'² = ½μv_r² − ΔU. Otherwise it bounces, v_r' = −v_r. A hard core is a step with ΔU = ∞. Kinetic
 //! plus potential energy is conserved exactly.
+use serde::{Deserialize, Serialize};
 
 use crate::error::InputError;
 use crate::prediction::{pair_exit_time, pair_time};
 use crate::vec2::Vec2;
 
 /// A shell of the potential: energy `energy` from the previous radius (or the core) out to `outer`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Shell {
     /// Outer radius.
     pub outer: f64,
@@ -24,7 +25,7 @@ pub struct Shell {
 
 /// A pair potential: a hard core (or none) and shells listed from the inside out; zero beyond the
 /// last shell.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Steps {
     /// Contact distance of the hard core, if there is one.
     pub core: Option<f64>,
@@ -179,7 +180,7 @@ impl Steps {
 }
 
 /// The potential between species `a` and `b`.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PairPotential {
     /// The two species (either order).
     pub species: [usize; 2],

@@ -3,6 +3,7 @@
 //! [`Simulation::step`] is the whole algorithm: take the root of the queue (1), drop it if stale, bring
 //! the disks involved to the present (2), apply the rule of the event (3), predict their new events (4)
 //! and put the new local minima back into the queue (5).
+use serde::{Deserialize, Serialize};
 
 use crate::cells::Cells;
 use crate::error::InputError;
@@ -18,7 +19,7 @@ use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 /// A disk to put in the box: position, velocity and species index.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Disk {
     /// Position.
     pub r: Vec2,
@@ -87,7 +88,7 @@ pub enum Outcome {
 }
 
 /// How many events of each kind have been executed, and how many were found stale.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counters {
     /// Disk–disk collisions.
     pub collisions: u64,
@@ -134,7 +135,7 @@ impl std::ops::Sub for Counters {
 }
 
 /// Momentum and energy that one wall gave the gas, summed over its hits.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct WallTally {
     /// Number of hits.
     pub hits: u64,
@@ -148,7 +149,7 @@ pub struct WallTally {
 const REBASE_EVENTS_PER_DISK: u64 = 16;
 
 /// The simulator: disks in a box under a law of flight `F`, with future event list queue `Q`.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt> {
     flight: F,
     walls: Walls,

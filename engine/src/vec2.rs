@@ -1,9 +1,10 @@
 //! Two-dimensional vectors: positions, velocities and impulses of disks.
 
+use serde::{Deserialize, Serialize};
 use std::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
 
 /// A vector in the plane of the box; `x` is horizontal, `y` vertical (gravity points to −y).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Vec2 {
     /// Horizontal component.
     pub x: f64,
@@ -100,7 +101,7 @@ impl SubAssign for Vec2 {
 }
 
 /// A 2 × 2 tensor, such as a pressure tensor: `xy` is the flux in direction x of y-momentum.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Tensor2 {
     /// Row x, column x.
     pub xx: f64,

@@ -10,6 +10,7 @@
 //! - profiled thermal non-slip: as non-slip, at a temperature that varies along the wall (the lateral
 //!   walls of the thermal-slip experiment, §2.7), tabulated in the scene (see [`profile_temperature`]);
 //! - periodic: the disk re-enters through the opposite side; collisions across the boundary are real.
+use serde::{Deserialize, Serialize};
 
 use crate::error::InputError;
 use crate::vec2::Vec2;
@@ -17,7 +18,7 @@ use rand::{Rng, RngExt};
 use rand_distr::{Distribution, StandardNormal};
 
 /// A side of the box. The box is [0, L_X] × [0, L_Y]; bottom is y = 0.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Side {
     /// x = 0.
     Left = 0,
@@ -55,7 +56,7 @@ impl Side {
 }
 
 /// What a side of the box does to a disk that reaches it.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Wall {
     /// Normal velocity reversed.
     Specular,
@@ -194,7 +195,7 @@ fn gaussian<R: Rng>(theta: f64, rng: &mut R) -> f64 {
 }
 
 /// The four sides of the box, indexed by [`Side`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Walls(pub [Wall; 4]);
 
 impl Walls {

@@ -1050,8 +1050,19 @@ fn write_sweep(
         Sweep::Density => (1, "ρ̄_A", "ratio_vs_density"),
         Sweep::N => (0, "N", "ratio_vs_n"),
     };
-    let pts = |col: usize| rows.iter().map(|r| (r[x], r[col])).collect::<Vec<_>>();
-    let errs = |col: usize| Some(rows.iter().map(|r| r[col]).collect::<Vec<_>>());
+    // states whose mean flow shows convection are drawn apart
+    let convects: Vec<bool> = outcomes
+        .iter()
+        .map(|o| o.flow_chi2() > 2.0 * o.flow_chi2_at_rest())
+        .collect();
+    let pick = |conv: bool| {
+        rows.iter()
+            .zip(&convects)
+            .filter(move |(_, c)| **c == conv)
+            .map(|(r, _)| r)
+    };
+    let pts = |col: usize| pick(false).map(|r| (r[x], r[col])).collect::<Vec<_>>();
+    let errs = |col: usize| Some(pick(false).map(|r| r[col]).collect::<Vec<_>>());
     let span = (
         rows.iter().map(|r| r[x]).fold(f64::INFINITY, f64::min),
         rows.iter().map(|r| r[x]).fold(f64::NEG_INFINITY, f64::max),
@@ -1061,6 +1072,13 @@ fn write_sweep(
         Series::data("bulk rows, no extrapolation", pts(16), errs(17)),
         Series::line("1 (Enskog)", vec![(span.0, 1.0), (span.1, 1.0)]),
     ];
+    if convects.iter().any(|&c| c) {
+        series.push(Series::data(
+            "convecting (flow χ² > 2× at rest)",
+            pick(true).map(|r| (r[x], r[14])).collect(),
+            Some(pick(true).map(|r| r[15]).collect()),
+        ));
+    }
     if sweep != Sweep::Density {
         series.push(Series::line(
             "notes: 1.044 (N = 1521, ρ̄_A = 0.2)",
@@ -1103,17 +1121,22 @@ fn write_sweep(
     );
     let refs: Vec<&Outcome> = outcomes.iter().collect();
     run_facts(&mut summary, &refs);
-    // the headline of a sweep: the mean ratio over its points (weights 1/stderr²)
-    let (w, wx) = rows.iter().fold((0.0, 0.0), |a, r| {
-        let w = 1.0 / (r[15] * r[15]);
-        (a.0 + w, a.1 + w * r[14])
-    });
+    // the headline of a sweep: the mean ratio over its conducting points (weights 1/stderr²),
+    // leaving out the states whose mean flow shows convection
+    let (w, wx) = outcomes
+        .iter()
+        .zip(&rows)
+        .filter(|(o, _)| o.flow_chi2() <= 2.0 * o.flow_chi2_at_rest())
+        .fold((0.0, 0.0), |a, (_, r)| {
+            let w = 1.0 / (r[15] * r[15]);
+            (a.0 + w, a.1 + w * r[14])
+        });
     summary.result(
         "k_ratio",
         headline(
             (wx / w, (1.0 / w).sqrt()),
             Some(1.044),
-            "k_sim/k_theo, weighted mean over the sweep's points; notes §4.4: 1.044 ± 0.004 at ρ̄_A = 0.2",
+            "k_sim/k_theo, weighted mean over the sweep's points without convection (flow χ² ≤ twice its value at rest); notes §4.4: 1.044 ± 0.004 at ρ̄_A = 0.2",
         ),
     );
     summary.write(dir)?;
@@ -1123,7 +1146,7 @@ fn write_sweep(
     );
     for (o, r) in outcomes.iter().zip(&rows) {
         println!(
-            "  N = {:5}  ρ̄_A = {:.2}  Fr = {:.3}  C_t = {:.2}: C_t* = {:.3}, ΔT*/ΔT = {:.4} ± {:.4}, k_sim/k_theo = {:.4} ± {:.4} (bulk {:.4} ± {:.4})  [{:.0} s]",
+            "  N = {:5}  ρ̄_A = {:.2}  Fr = {:.3}  C_t = {:.2}: C_t* = {:.3}, ΔT*/ΔT = {:.4} ± {:.4}, k_sim/k_theo = {:.4} ± {:.4} (bulk {:.4} ± {:.4}), flow χ² = {:.2}{}  [{:.0} s]",
             o.state.n,
             o.state.density,
             o.state.fr,
@@ -1135,6 +1158,12 @@ fn write_sweep(
             r[15],
             r[16],
             r[17],
+            r[20],
+            if o.flow_chi2() > 2.0 * o.flow_chi2_at_rest() {
+                " (convects)"
+            } else {
+                ""
+            },
             r[19]
         );
     }

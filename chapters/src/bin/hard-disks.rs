@@ -9,9 +9,10 @@
 //!
 //! `--sweep` measures the equation of state over ρ_A = 0.05 … 0.70 in parallel.
 
-use chapters::exit_on_input_error;
+use chapters::checkpoint;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
+use chapters::{exit_on_input_error, given_on_command_line};
 use clap::Parser;
 use engine::stats::mean_stderr;
 use engine::{
@@ -19,7 +20,10 @@ use engine::{
 };
 use rand::SeedableRng;
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
@@ -56,6 +60,14 @@ struct Args {
     /// Measure the equation of state over ρ_A = 0.05 … 0.70.
     #[arg(long)]
     sweep: bool,
+    /// Save the full state of the run to this file when it ends (or is interrupted by Ctrl-C), to
+    /// continue it later with --resume.
+    #[arg(long)]
+    checkpoint: Option<PathBuf>,
+    /// Continue the run saved in this file, in blocks of its size, up to --collisions in total; the
+    /// result is bit for bit that of an uninterrupted run with the same block size.
+    #[arg(long)]
+    resume: Option<PathBuf>,
 }
 
 /// Validated parameters of one run.
@@ -139,59 +151,115 @@ struct State {
     bytes_per_particle: f64,
 }
 
-// ANCHOR: run_state
-/// Builds the periodic box at `density`, relaxes it and measures `p.blocks` blocks.
-fn run_state(density: f64, p: Params) -> Result<State, InputError> {
-    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(p.seed);
-    let (scene, disks) = init::square_box_gas(
-        p.n,
-        density,
-        Walls::periodic(),
-        init::Placement::Triangular,
-        1.0,
-        &mut rng,
-    )?;
-    let mut sim: Simulation = Simulation::new(&scene, &disks, Free, p.seed)?;
-    sim.run_collisions(p.relax * p.n as u64, &mut ());
+/// A run of one state between blocks: the simulation and what the blocks so far measured. This is
+/// what `--checkpoint` saves and `--resume` continues.
+#[derive(Serialize, Deserialize)]
+struct Run {
+    n: usize,
+    density: f64,
+    seed: u64,
+    relax: u64,
+    per_block: u64,
+    sim: Simulation,
+    temperature: f64,
+    z: Vec<f64>,
+    nu: Vec<f64>,
+    v_th: Vec<f64>,
+    speed_density: Vec<Vec<f64>>,
+    c0: Counters,
+    t_start: f64,
+    /// Wall-clock seconds spent measuring, over every session of the run.
+    seconds: f64,
+}
 
-    let temperature = sim.temperature(); // constant: elastic collisions in a periodic box
-    let n = p.n as f64;
-    let per_block = p.collisions / p.blocks as u64;
-    let (mut z, mut nu, mut v_th, mut speed_density) = (vec![], vec![], vec![], vec![]);
-    let start = Instant::now();
-    let (c0, t_start) = (sim.counters(), sim.time());
-    for _ in 0..p.blocks {
+impl Run {
+    /// Builds the periodic box at `density` and relaxes it.
+    fn start(density: f64, p: Params) -> Result<Run, InputError> {
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(p.seed);
+        let (scene, disks) = init::square_box_gas(
+            p.n,
+            density,
+            Walls::periodic(),
+            init::Placement::Triangular,
+            1.0,
+            &mut rng,
+        )?;
+        let mut sim: Simulation = Simulation::new(&scene, &disks, Free, p.seed)?;
+        sim.run_collisions(p.relax * p.n as u64, &mut ());
+        Ok(Run {
+            n: p.n,
+            density,
+            seed: p.seed,
+            relax: p.relax,
+            per_block: p.collisions / p.blocks as u64,
+            temperature: sim.temperature(), // constant: elastic collisions in a periodic box
+            c0: sim.counters(),
+            t_start: sim.time(),
+            sim,
+            z: vec![],
+            nu: vec![],
+            v_th: vec![],
+            speed_density: vec![],
+            seconds: 0.0,
+        })
+    }
+
+    // ANCHOR: run_state
+    /// Measures one block of `per_block` collisions.
+    fn block(&mut self) {
+        let start = Instant::now();
+        let sim = &mut self.sim;
+        let n = self.n as f64;
         let mut m = Measure {
             speeds: SpeedHistogram::new(SPEED_BINS, SPEED_WIDTH),
             speed_time: 0.0,
         };
         sim.sync(&mut ()); // flights before the block belong to no block
         let (collisions0, virial0, t0) = (sim.counters().collisions, sim.virial(), sim.time());
-        sim.run_collisions(per_block, &mut m);
+        sim.run_collisions(self.per_block, &mut m);
         sim.sync(&mut m);
         let tau = sim.time() - t0;
         // p A = N k_B T + virial/(d τ), d = 2
-        z.push(1.0 + (sim.virial() - virial0) / (2.0 * n * temperature * tau));
-        nu.push(2.0 * (sim.counters().collisions - collisions0) as f64 / (n * tau));
-        v_th.push(m.speed_time / (n * tau));
-        speed_density.push(m.speeds.density());
+        self.z
+            .push(1.0 + (sim.virial() - virial0) / (2.0 * n * self.temperature * tau));
+        self.nu
+            .push(2.0 * (sim.counters().collisions - collisions0) as f64 / (n * tau));
+        self.v_th.push(m.speed_time / (n * tau));
+        self.speed_density.push(m.speeds.density());
+        self.seconds += start.elapsed().as_secs_f64();
     }
     // ANCHOR_END: run_state
-    let counters = sim.counters() - c0;
-    Ok(State {
-        n: p.n,
-        density,
-        temperature,
-        z,
-        nu,
-        v_th,
-        speed_density,
-        counters,
-        simulated_time: sim.time() - t_start,
-        seconds: start.elapsed().as_secs_f64(),
-        measured_collisions: counters.collisions,
-        bytes_per_particle: sim.bytes_per_particle(),
-    })
+
+    fn blocks_done(&self) -> usize {
+        self.z.len()
+    }
+
+    fn finish(self) -> State {
+        let counters = self.sim.counters() - self.c0;
+        State {
+            n: self.n,
+            density: self.density,
+            temperature: self.temperature,
+            simulated_time: self.sim.time() - self.t_start,
+            bytes_per_particle: self.sim.bytes_per_particle(),
+            z: self.z,
+            nu: self.nu,
+            v_th: self.v_th,
+            speed_density: self.speed_density,
+            counters,
+            seconds: self.seconds,
+            measured_collisions: counters.collisions,
+        }
+    }
+}
+
+/// Builds, relaxes and measures one state in `p.blocks` blocks.
+fn run_state(density: f64, p: Params) -> Result<State, InputError> {
+    let mut run = Run::start(density, p)?;
+    for _ in 0..p.blocks {
+        run.block();
+    }
+    Ok(run.finish())
 }
 
 fn headline(values: &[f64], reference: Option<f64>, source: &str) -> Headline {
@@ -227,12 +295,65 @@ fn run_facts(summary: &mut Summary, states: &[State]) {
     summary.run("note", "wall_seconds and collisions_per_second cover the measured blocks, summed over states; one core per state");
 }
 
+/// The run of a single state: new, or resumed from a checkpoint; saved at the end with
+/// `--checkpoint`, or on Ctrl-C (to `--checkpoint`, else `interrupted.ckpt` in `--out`).
 fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
-    let s = exit_on_input_error(run_state(args.density, p));
+    // from here on Ctrl-C asks the run to save itself at the end of the current block
+    let interrupted = Arc::new(AtomicBool::new(false));
+    let flag = interrupted.clone();
+    ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst))?;
+    let mut run = match &args.resume {
+        Some(file) => exit_on_input_error(checkpoint::load::<Run>(file, PROGRAM)),
+        None => exit_on_input_error(Run::start(args.density, p)),
+    };
+    let target = (p.collisions / run.per_block) as usize;
+    if target < run.blocks_done() {
+        exit_on_input_error::<(), _>(Err(InputError::range(
+            "collisions",
+            p.collisions,
+            format!(
+                "≥ {} (the saved run has measured {} blocks of {})",
+                run.blocks_done() as u64 * run.per_block,
+                run.blocks_done(),
+                run.per_block
+            ),
+        )));
+    }
+    while run.blocks_done() < target {
+        if interrupted.load(Ordering::SeqCst) {
+            let file = args
+                .checkpoint
+                .clone()
+                .unwrap_or_else(|| args.out.join("interrupted.ckpt"));
+            checkpoint::save(&file, PROGRAM, &run)?;
+            eprintln!(
+                "interrupted after {} of {target} blocks: the state is in {}; continue with --resume {}",
+                run.blocks_done(),
+                file.display(),
+                file.display()
+            );
+            std::process::exit(130);
+        }
+        run.block();
+    }
+    if let Some(file) = &args.checkpoint {
+        checkpoint::save(file, PROGRAM, &run)?;
+    }
+    let p = Params {
+        n: run.n,
+        collisions: target as u64 * run.per_block,
+        relax: run.relax,
+        blocks: target,
+        seed: run.seed,
+    };
+    let s = run.finish();
     let rho = s.density;
     let t = s.temperature;
     let mut summary = Summary::default();
-    inputs(&mut summary, args, p);
+    inputs(&mut summary, args, s.density, p);
+    if let Some(file) = &args.resume {
+        summary.input("resumed_from", file.display().to_string());
+    }
     run_facts(&mut summary, std::slice::from_ref(&s));
 
     // Fig. 4: the speed histogram against Maxwell, with a χ² built from the block error bars.
@@ -408,9 +529,9 @@ fn print_headlines(s: &State) {
     );
 }
 
-fn inputs(summary: &mut Summary, args: &Args, p: Params) {
+fn inputs(summary: &mut Summary, args: &Args, density: f64, p: Params) {
     summary.input("n", p.n);
-    summary.input("density", args.density);
+    summary.input("density", density);
     summary.input("collisions", p.collisions);
     summary.input("relax_collisions_per_disk", p.relax);
     summary.input("blocks", p.blocks);
@@ -434,7 +555,7 @@ fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
             .collect::<Result<_, _>>(),
     );
     let mut summary = Summary::default();
-    inputs(&mut summary, args, p);
+    inputs(&mut summary, args, args.density, p);
     summary.input("densities", densities.clone());
     run_facts(&mut summary, &states);
     let mut rows = Vec::new();
@@ -538,8 +659,32 @@ fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
+const PROGRAM: &str = "hard-disks";
+
+/// Flags that describe the run itself, which a resumed run takes from its checkpoint.
+const FIXED_BY_CHECKPOINT: [&str; 6] = ["n", "density", "relax", "blocks", "seed", "quick"];
+
+fn check_checkpointing(args: &Args) -> Result<(), InputError> {
+    if args.sweep && (args.checkpoint.is_some() || args.resume.is_some()) {
+        return Err(InputError::Contradiction(
+            "checkpoint/resume: a --sweep runs many states at once; checkpoint single runs".into(),
+        ));
+    }
+    if args.resume.is_some() {
+        for flag in FIXED_BY_CHECKPOINT {
+            if given_on_command_line::<Args>(flag) {
+                return Err(InputError::Contradiction(format!(
+                    "--{flag} with --resume: the saved run fixes it; give only --collisions (the new total), --out and --checkpoint"
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Args = chapters::parse_args();
+    exit_on_input_error(check_checkpointing(&args));
     let p = exit_on_input_error(Params::from(&args));
     exit_on_input_error(init::check_density(args.density));
     // The output helpers create `--out` on their first write, after the run: a refused input leaves

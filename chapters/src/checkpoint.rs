@@ -1,0 +1,159 @@
+//! Checkpoint files: the full state of a run, saved so that it can be resumed bit for bit
+//! (DESIGN.md, `--checkpoint` and `--resume`).
+//!
+//! A file is, in order: the 8 bytes `EDMDCKPT`; the format version (u32, little-endian); the length
+//! of the program's name (u16) and the name, so that one binary never resumes another's state; the
+//! length of the payload (u64) and its CRC-32; and the payload, the run's state encoded by `postcard`
+//! (f64 as their exact bits). A file that is not a checkpoint, of another version or program,
+//! truncated, or corrupted is refused with an error that says which.
+
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+use std::path::Path;
+
+/// Bumped whenever the layout of any saved state changes.
+pub const FORMAT_VERSION: u32 = 1;
+const MAGIC: &[u8; 8] = b"EDMDCKPT";
+
+/// Why a checkpoint could not be written or read.
+#[derive(Debug, thiserror::Error)]
+pub enum CheckpointError {
+    /// The file system refused.
+    #[error("checkpoint {path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// What the system said.
+        source: std::io::Error,
+    },
+    /// Not a checkpoint, another version, another program, cut short or damaged.
+    #[error("checkpoint {path}: {what}")]
+    Invalid {
+        /// The file.
+        path: String,
+        /// What is wrong with it.
+        what: String,
+    },
+}
+
+/// Writes `state` of program `program` to `path` (atomically: a temporary file renamed over it, so an
+/// interrupted save never leaves a half-written checkpoint behind).
+pub fn save<T: Serialize>(path: &Path, program: &str, state: &T) -> Result<(), CheckpointError> {
+    let io = |source| CheckpointError::Io {
+        path: path.display().to_string(),
+        source,
+    };
+    let payload = postcard::to_stdvec(state).map_err(|e| CheckpointError::Invalid {
+        path: path.display().to_string(),
+        what: format!("cannot encode the state: {e}"),
+    })?;
+    let mut bytes = Vec::with_capacity(payload.len() + 64);
+    bytes.extend_from_slice(MAGIC);
+    bytes.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    bytes.extend_from_slice(&(program.len() as u16).to_le_bytes());
+    bytes.extend_from_slice(program.as_bytes());
+    bytes.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    bytes.extend_from_slice(&crc32fast::hash(&payload).to_le_bytes());
+    bytes.extend_from_slice(&payload);
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(io)?;
+    }
+    let tmp = path.with_extension("partial");
+    std::fs::write(&tmp, &bytes).map_err(io)?;
+    std::fs::rename(&tmp, path).map_err(io)
+}
+
+/// Reads the state of program `program` from `path`.
+pub fn load<T: DeserializeOwned>(path: &Path, program: &str) -> Result<T, CheckpointError> {
+    let bytes = std::fs::read(path).map_err(|source| CheckpointError::Io {
+        path: path.display().to_string(),
+        source,
+    })?;
+    let invalid = |what: String| CheckpointError::Invalid {
+        path: path.display().to_string(),
+        what,
+    };
+    let mut rest: &[u8] = &bytes;
+    let mut take = |k: usize, what: &str| -> Result<&[u8], CheckpointError> {
+        if rest.len() < k {
+            return Err(invalid(format!("truncated (in the {what})")));
+        }
+        let (head, tail) = rest.split_at(k);
+        rest = tail;
+        Ok(head)
+    };
+    if take(8, "header")? != MAGIC {
+        return Err(invalid("not a checkpoint file".into()));
+    }
+    let version = u32::from_le_bytes(take(4, "header")?.try_into().unwrap());
+    if version != FORMAT_VERSION {
+        return Err(invalid(format!(
+            "format version {version}, this program reads version {FORMAT_VERSION}"
+        )));
+    }
+    let name_len = u16::from_le_bytes(take(2, "header")?.try_into().unwrap()) as usize;
+    let name = String::from_utf8_lossy(take(name_len, "header")?).into_owned();
+    if name != program {
+        return Err(invalid(format!("saved by `{name}`, not by `{program}`")));
+    }
+    let len = u64::from_le_bytes(take(8, "header")?.try_into().unwrap()) as usize;
+    let crc = u32::from_le_bytes(take(4, "header")?.try_into().unwrap());
+    let payload = take(len, "state")?;
+    if crc32fast::hash(payload) != crc {
+        return Err(invalid("corrupted (checksum mismatch)".into()));
+    }
+    let state = postcard::from_bytes(payload)
+        .map_err(|e| invalid(format!("cannot decode the state: {e}")))?;
+    if !rest.is_empty() {
+        return Err(invalid(format!(
+            "{} unexpected bytes after the state",
+            rest.len()
+        )));
+    }
+    Ok(state)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_state_comes_back_bit_for_bit_and_damage_is_named() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("run.ckpt");
+        let state = (
+            vec![0.1f64, -0.0, f64::MIN_POSITIVE, 1e300],
+            7u64,
+            "x".to_string(),
+        );
+        save(&path, "test", &state).unwrap();
+        let back: (Vec<f64>, u64, String) = load(&path, "test").unwrap();
+        assert_eq!(
+            back.0.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+            state.0.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+        );
+        assert_eq!((back.1, &back.2), (state.1, &state.2));
+        let err = |bytes: &[u8], program: &str| {
+            std::fs::write(&path, bytes).unwrap();
+            load::<(Vec<f64>, u64, String)>(&path, program)
+                .unwrap_err()
+                .to_string()
+        };
+        save(&path, "test", &state).unwrap();
+        let good = std::fs::read(&path).unwrap();
+        assert!(err(&good, "other").contains("saved by `test`"));
+        assert!(err(&good[..good.len() - 3], "test").contains("truncated"));
+        assert!(err(&good[..10], "test").contains("truncated"));
+        let mut flipped = good.clone();
+        let last = flipped.len() - 2;
+        flipped[last] ^= 0x10;
+        assert!(err(&flipped, "test").contains("checksum"));
+        let mut newer = good.clone();
+        newer[8] = 99;
+        assert!(err(&newer, "test").contains("version 99"));
+        assert!(err(b"hello, world, this is text", "test").contains("not a checkpoint"));
+        let mut longer = good.clone();
+        longer.push(0);
+        assert!(err(&longer, "test").contains("unexpected bytes"));
+    }
+}
