@@ -103,6 +103,10 @@ pub struct Counters {
     /// Events dropped from a full per-disk list (each is recovered by a re-prediction, see
     /// [`EventLists`]).
     pub overflows: u64,
+    /// Hard-core collisions executed with the disks closer than contact by more than 10⁻¹⁰ of σ:
+    /// round-off had let them overlap, and the engine collided them at once (an approaching
+    /// overlapped pair has event time 0), so the overlap did not deepen. Zero in a healthy run.
+    pub overlapped: u64,
 }
 
 impl std::ops::Add for Counters {
@@ -115,6 +119,7 @@ impl std::ops::Add for Counters {
             timers: self.timers + o.timers,
             stale: self.stale + o.stale,
             overflows: self.overflows + o.overflows,
+            overlapped: self.overlapped + o.overlapped,
         }
     }
 }
@@ -130,6 +135,7 @@ impl std::ops::Sub for Counters {
             timers: self.timers - o.timers,
             stale: self.stale - o.stale,
             overflows: self.overflows - o.overflows,
+            overlapped: self.overlapped - o.overlapped,
         }
     }
 }
@@ -173,6 +179,8 @@ pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt> {
     rng: Xoshiro256PlusPlus,
     counters: Counters,
     virial: f64,
+    /// Smallest (separation/contact)² seen at a hard-core collision.
+    closest_contact2: f64,
     tally: [WallTally; 4],
     events_since_rebase: u64,
 }
@@ -332,6 +340,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             rng: Xoshiro256PlusPlus::seed_from_u64(seed),
             counters: Counters::default(),
             virial: 0.0,
+            closest_contact2: f64::INFINITY,
             tally: [WallTally::default(); 4],
             events_since_rebase: 0,
         };
@@ -445,7 +454,16 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             .get(pi.species as usize * ns + pj.species as usize)
             .and_then(Option::as_ref);
         let (dp, du) = match steps {
-            None => ((-2.0 * mu * r.dot(v) / r.norm2()) * r, 0.0),
+            None => {
+                let r2 = r.norm2();
+                let contact = self.contact[pi.species as usize * ns + pj.species as usize];
+                let ratio2 = r2 / (contact * contact);
+                self.closest_contact2 = self.closest_contact2.min(ratio2);
+                if ratio2 < 1.0 - 2e-10 {
+                    self.counters.overlapped += 1;
+                }
+                ((-2.0 * mu * r.dot(v) / r2) * r, 0.0)
+            }
             Some(st) => {
                 let (vr_new, du) = st.cross(r, v, mu);
                 self.well_energy += du;
@@ -794,6 +812,12 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// Counts of executed and stale events.
     pub fn counters(&self) -> Counters {
         self.counters
+    }
+
+    /// The smallest separation, in units of the contact distance, at which two hard cores have
+    /// collided so far (1 up to round-off; see [`Counters::overlapped`]).
+    pub fn closest_contact(&self) -> f64 {
+        self.closest_contact2.sqrt()
     }
 
     /// Σ r_ij · Δp_i over all collisions so far: the collisional virial (notes §1.3, DESIGN.md), from

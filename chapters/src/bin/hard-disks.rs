@@ -149,6 +149,7 @@ struct State {
     seconds: f64,
     measured_collisions: u64,
     bytes_per_particle: f64,
+    closest_contact: f64,
 }
 
 /// A run of one state between blocks: the simulation and what the blocks so far measured. This is
@@ -242,6 +243,7 @@ impl Run {
             temperature: self.temperature,
             simulated_time: self.sim.time() - self.t_start,
             bytes_per_particle: self.sim.bytes_per_particle(),
+            closest_contact: self.sim.closest_contact(),
             z: self.z,
             nu: self.nu,
             v_th: self.v_th,
@@ -283,6 +285,7 @@ fn run_facts(summary: &mut Summary, states: &[State]) {
         serde_json::json!({
             "collisions": c.collisions, "cell_crossings": c.crossings, "wall_hits": c.wall_hits,
             "stale": c.stale, "list_overflows": c.overflows,
+            "overlapped_collisions": c.overlapped,
         }),
     );
     summary.run(
@@ -292,6 +295,13 @@ fn run_facts(summary: &mut Summary, states: &[State]) {
     summary.run("wall_seconds", seconds);
     summary.run("collisions_per_second", c.collisions as f64 / seconds);
     summary.run("bytes_per_particle", states[0].bytes_per_particle);
+    summary.run(
+        "closest_contact",
+        states
+            .iter()
+            .map(|s| s.closest_contact)
+            .fold(f64::INFINITY, f64::min),
+    );
     summary.run("note", "wall_seconds and collisions_per_second cover the measured blocks, summed over states; one core per state");
 }
 
@@ -501,6 +511,12 @@ fn equilibrium_results(summary: &mut Summary, s: &State) {
 }
 
 fn print_headlines(s: &State) {
+    if s.counters.overlapped > 0 {
+        println!(
+            "  note: {} collisions found the disks overlapping by round-off (closest {:.12} σ); the engine collided them at once, so no overlap deepened",
+            s.counters.overlapped, s.closest_contact
+        );
+    }
     let rho = s.density;
     let (z, ze) = mean_stderr(&s.z);
     let (nu, nue) = mean_stderr(&s.nu);

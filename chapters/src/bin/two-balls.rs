@@ -349,15 +349,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 stderr: None,
                 reference: Some(methods[0].energy_error_mean),
                 source: format!(
-                    "{scheme:?} with fixed step dt = {dt}: {:.0} steps and {:.2e} s per hit, max \
-                     {:.2e}, {:.1} % of the points above the parabola; reference: the event-driven \
-                     run on the same initial conditions",
+                    "{scheme:?} with fixed step dt = {dt}: {:.0} steps per hit, max {:.2e}, {:.1} % \
+                     of the points above the parabola; reference: the event-driven run on the same \
+                     initial conditions",
                     m.steps_per_hit,
-                    m.seconds_per_hit,
                     m.energy_error_max,
                     100.0 * m.outside_fraction
                 ),
             },
+        );
+        // the cost is a fact of the run, not a result: it changes from one run to the next
+        summary.run(
+            &format!("{scheme:?}_seconds_per_hit_dt_{dt}").to_lowercase(),
+            m.seconds_per_hit,
         );
     }
     let path = summary.write(&args.out)?;
