@@ -6,7 +6,7 @@ mod common;
 use common::run;
 use std::path::Path;
 
-const BINARIES: [&str; 9] = [
+const BINARIES: [&str; 10] = [
     env!("CARGO_BIN_EXE_two-balls"),
     env!("CARGO_BIN_EXE_hard-rods"),
     env!("CARGO_BIN_EXE_bouncer"),
@@ -15,6 +15,7 @@ const BINARIES: [&str; 9] = [
     env!("CARGO_BIN_EXE_ion-electron"),
     env!("CARGO_BIN_EXE_thermal-slip"),
     env!("CARGO_BIN_EXE_conduction"),
+    env!("CARGO_BIN_EXE_convection"),
     env!("CARGO_BIN_EXE_bench"),
 ];
 

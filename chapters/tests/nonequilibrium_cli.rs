@@ -113,3 +113,27 @@ fn thermal_slip_flows_towards_the_hot_wall() {
     assert_refused(bin, &["--blocks", "1"], "blocks");
     assert_refused(bin, &["--measure", "0"], "measure");
 }
+
+#[test]
+fn convection_measures_the_circulation_and_finds_an_onset() {
+    let bin = env!("CARGO_BIN_EXE_convection");
+    let dir = tempfile::tempdir().unwrap();
+    let s = quick(bin, &[], dir.path());
+    assert!(value(&s, "circulation").0 > 0.0);
+    // at rest C² is a noise floor; the hotter case (larger Ra) circulates more
+    let (hot, mild) = (value(&s, "c2_ra550").0, value(&s, "c2_ra350").0);
+    assert!(hot > mild, "{hot} vs {mild}");
+    assert!(header(dir.path(), "circulation.csv").starts_with("t,C"));
+    for f in ["circulation.png", "roll_ra550.png"] {
+        assert!(dir.path().join(f).exists(), "{f}");
+    }
+    let onset = tempfile::tempdir().unwrap();
+    let s = quick(bin, &["--onset"], onset.path());
+    let rc = value(&s, "Ra_c").0;
+    assert!(rc > 0.0 && rc < 600.0, "{rc}");
+    assert!(header(onset.path(), "onset.csv").starts_with("Ra,C2,C2_stderr"));
+    assert_refused(bin, &["--ra", "5000"], "ra");
+    assert_refused(bin, &["--fr", "0"], "fr");
+    assert_refused(bin, &["--cycle", "10"], "cycle");
+    assert_refused(bin, &["--density", "0.7"], "density");
+}

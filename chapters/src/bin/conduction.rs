@@ -206,12 +206,11 @@ fn run_with<F: Flight>(state: &State, plan: Plan, mesh: usize, flight: F, seed: 
     let mut sim = exit_on_input_error(build(state, flight, seed));
     let tau = state.tau();
     let samples = 200u64;
-    // the heat content: only the walls change it, so it relaxes with the thermal modes
+    // the heat content: only the walls change it, so it relaxes with the thermal modes (the
+    // disks are brought to the present at each sample, as the recorded runs were)
     let energy = |sim: &mut Simulation<F>| {
         sim.sync(&mut ());
-        let g = sim.flight().g();
-        let weight: f64 = (0..sim.len()).map(|i| g * sim.state(i).0.y).sum();
-        (sim.kinetic_energy() + weight) / sim.len() as f64
+        (sim.kinetic_energy() + sim.potential_energy()) / sim.len() as f64
     };
     let mut relaxation = vec![(0.0, energy(&mut sim))];
     for _ in 0..samples {

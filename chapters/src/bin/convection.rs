@@ -1,0 +1,769 @@
+//! `convection`: Rayleigh–Bénard convection of hard disks (notes §5, Fig. 12, eq 96).
+//!
+//! N unit disks in a square box at area density ρ_A, gravity g along −z, thermal slip floor at T_b = 1
+//! and ceiling at T_t, specular sides: every wall is stress-free, the setting of the Oberbeck–
+//! Boussinesq value Ra_c = 8π⁴ ≈ 779 for one roll in a square box. The controls are Fr = gL/ΔT
+//! (eq 94) and Ra = (ΔT/T)² (N Fr/λ) J(n) (eq 95), J from Enskog's transport coefficients and
+//! Henderson's equation of state ([`j_factor`]); they fix ΔT and g.
+//!
+//! The order parameter is the circulation of the velocity field about the centre of the box,
+//! C = (2π/N) Σ (r − r_c) × v: the circulation ∮v·dl of the circle through each disk, averaged over
+//! the disks. It is sampled about once per collision per disk and averaged over cycles. The default
+//! run shows a convective and a marginal case (Fig. 12: time series and histograms, and the fields of
+//! the roll); `--onset` sweeps Ra at fixed Fr with three initial conditions per point, classifies each
+//! run by the notes' sign-change rule and fits C² against Ra for Ra_c (eq 96).
+
+use chapters::fields::{FieldMap, cell_means};
+use chapters::output::{Headline, Summary, write_csv};
+use chapters::plot::{Chart, Figure, Panels, Series};
+use chapters::stationary::{measure, thermal_relaxation_time};
+use chapters::{exit_on_input_error, parse_args};
+use clap::Parser;
+use engine::mesh::Block;
+use engine::stats::mean_stderr;
+use engine::{Gravity, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
+use rand::SeedableRng;
+use rayon::prelude::*;
+use std::f64::consts::PI;
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(Parser, Debug)]
+#[command(
+    about = "Rayleigh–Bénard convection of hard disks: circulation, Fig. 12, and the onset Ra_c (notes §5)",
+    allow_negative_numbers = true
+)]
+struct Args {
+    /// Number of disks.
+    #[arg(long, default_value_t = 1600)]
+    n: usize,
+    /// Mean area density ρ_A = πNσ²/(4L²).
+    #[arg(long, default_value_t = 0.25)]
+    density: f64,
+    /// Rayleigh numbers of the runs (eq 95), comma separated [default: 1200 and 810, the convective
+    /// and the marginal case of Fig. 12].
+    #[arg(long, value_delimiter = ',')]
+    ra: Vec<f64>,
+    /// Froude number Fr = gL/ΔT (eq 94).
+    #[arg(long, default_value_t = 1.0)]
+    fr: f64,
+    /// Sweep Ra at this Fr for the onset of convection (eq 96) instead of the Fig. 12 runs.
+    #[arg(long)]
+    onset: bool,
+    /// Collisions of relaxation per run [default: 10 000 000; 500 000 with --quick].
+    #[arg(long)]
+    relax: Option<u64>,
+    /// Collisions measured per run [default: 51 200 000 for Fig. 12 (400 cycles), 10 000 000 per
+    /// onset run].
+    #[arg(long)]
+    collisions: Option<u64>,
+    /// Collisions per cycle of the circulation's time series (the notes' 256 000).
+    #[arg(long, default_value_t = 128_000)]
+    cycle: u64,
+    /// Initial conditions per Ra with --onset.
+    #[arg(long, default_value_t = 3)]
+    runs: usize,
+    /// Seed of the first initial condition.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "out/convection")]
+    out: PathBuf,
+    /// A reduced run that finishes in seconds.
+    #[arg(long)]
+    quick: bool,
+}
+
+const T_BOTTOM: f64 = 1.0;
+
+/// J(n) of eq 95, Ra = (ΔT/T)² (N Fr/λ) J: with Ra = gαΔT L³/(νκ), g = Fr ΔT/L and L² = N/(nλ),
+/// Ra = (ΔT)² Fr (N/(nλ)) α/(νκ). For hard disks every factor scales with T: α = a(ρ_A)/T with
+/// a = H/(H + ρ_AH′) (Henderson), ν = η/(mn) and κ = k/(n c_p) with η, k ∝ √T (Enskog, eqs 67–68).
+/// So J = n a c_p/(η₀ k₀), with η₀, k₀ the coefficients at T = 1 (σ = m = k_B = 1).
+pub fn j_factor(rho: f64) -> f64 {
+    let n = 4.0 * rho / PI;
+    let h = theory::henderson_z(rho);
+    let a = h / (h + rho * theory::henderson_z_slope(rho));
+    let chi = theory::chi_henderson(rho);
+    let y = 2.0 * rho * chi;
+    let eta0 = 0.511 / chi / PI.sqrt() * (1.0 + y + 0.8729 * y * y);
+    n * a * theory::isobaric_heat_capacity(rho) / (eta0 * theory::enskog_conductivity(rho, 1.0))
+}
+
+/// One state: N, ρ_A, Ra and Fr, and what they fix.
+#[derive(Clone, Copy, Debug)]
+struct State {
+    n: usize,
+    density: f64,
+    ra: f64,
+    fr: f64,
+}
+
+impl State {
+    fn side(&self) -> f64 {
+        init::square_box_side(self.n, self.density, 1.0)
+    }
+    /// ΔT from Ra (eq 95 with T = T_b − ΔT/2): x = ΔT/T = √(Ra/(N Fr J)), ΔT = x T_b/(1 + x/2).
+    fn delta_t(&self) -> f64 {
+        let x = (self.ra / (self.n as f64 * self.fr * j_factor(self.density))).sqrt();
+        T_BOTTOM * x / (1.0 + 0.5 * x)
+    }
+    fn g(&self) -> f64 {
+        self.fr * self.delta_t() / self.side()
+    }
+    fn check(&self) -> Result<(), InputError> {
+        if !(16..=200_000).contains(&self.n) {
+            return Err(InputError::range("n", self.n, "16 … 200000"));
+        }
+        if !(self.density > 0.0 && self.density <= 0.5) {
+            return Err(InputError::range("density", self.density, "0 < ρ_A ≤ 0.5"));
+        }
+        if !(self.fr > 0.0 && self.fr <= 10.0) {
+            return Err(InputError::range("fr", self.fr, "0 < Fr ≤ 10"));
+        }
+        if !(self.ra > 0.0 && self.ra.is_finite()) {
+            return Err(InputError::range("ra", self.ra, "Ra > 0"));
+        }
+        let dt = self.delta_t();
+        if dt >= 0.95 * T_BOTTOM {
+            let max = self.n as f64
+                * self.fr
+                * j_factor(self.density)
+                * (0.95f64 / (1.0 - 0.475)).powi(2);
+            return Err(InputError::range(
+                "ra",
+                self.ra,
+                format!(
+                    "< {max:.0} for N = {}, Fr = {} (T_t = T_b − ΔT must stay above 0.05 T_b)",
+                    self.n, self.fr
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The circulation about the centre of the box, C = (2π/N) Σ (r − r_c) × v, at the present time.
+fn circulation(sim: &Simulation<Gravity>) -> f64 {
+    let [lx, ly] = sim.box_size();
+    let centre = Vec2::new(0.5 * lx, 0.5 * ly);
+    let sum: f64 = (0..sim.len())
+        .map(|i| {
+            let (r, v) = sim.state(i);
+            let d = r - centre;
+            d.x * v.y - d.y * v.x
+        })
+        .sum();
+    2.0 * PI * sum / sim.len() as f64
+}
+
+/// What one run measured.
+struct Run {
+    state: State,
+    /// Cycle means of C: (time, C).
+    cycles: Vec<(f64, f64)>,
+    /// The roll's fields, when a mesh was asked for.
+    blocks: Vec<Block>,
+    collisions: u64,
+    seconds: f64,
+}
+
+impl Run {
+    fn c_values(&self) -> Vec<f64> {
+        self.cycles.iter().map(|c| c.1).collect()
+    }
+    /// ⟨C²⟩ over the cycles.
+    fn c2(&self) -> f64 {
+        let c = self.c_values();
+        c.iter().map(|x| x * x).sum::<f64>() / c.len() as f64
+    }
+    /// The r.m.s. fluctuation of C about its mean.
+    fn rms(&self) -> f64 {
+        let c = self.c_values();
+        let m = c.iter().sum::<f64>() / c.len() as f64;
+        (c.iter().map(|x| (x - m).powi(2)).sum::<f64>() / c.len() as f64).sqrt()
+    }
+    /// The notes' rule (§5.2): convective if C kept its sign over the measurement.
+    fn convective(&self) -> bool {
+        let c = self.c_values();
+        c.iter().all(|&x| x > 0.0) || c.iter().all(|&x| x < 0.0)
+    }
+}
+
+/// Samples per cycle of the circulation: about one per collision per disk.
+fn sample_every(n: usize, cycle: u64) -> u64 {
+    (n as u64 / 2).clamp(1, cycle)
+}
+
+fn run(state: State, relax: u64, collisions: u64, cycle: u64, mesh: bool, seed: u64) -> Run {
+    let clock = Instant::now();
+    let l = state.side();
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+    let r = exit_on_input_error(init::positions(
+        state.n,
+        [l, l],
+        [false, false],
+        1.0,
+        init::Placement::Triangular,
+        &mut rng,
+    ));
+    let t_top = T_BOTTOM - state.delta_t();
+    let disks = init::disks_of_one_species(&r, 1.0, 0.5 * (T_BOTTOM + t_top), &mut rng);
+    let walls = Walls::new(
+        Wall::Specular,
+        Wall::Specular,
+        Wall::ThermalSlip {
+            temperature: T_BOTTOM,
+        },
+        Wall::ThermalSlip { temperature: t_top },
+    );
+    let mut sim = exit_on_input_error(Simulation::new(
+        &Scene::new(l, l, walls),
+        &disks,
+        Gravity { g: state.g() },
+        seed,
+    ));
+    sim.run_collisions(relax, &mut ());
+    let c0 = sim.counters().collisions;
+    let every = sample_every(state.n, cycle);
+    let cycles_n = collisions.div_ceil(cycle);
+    let mut cycles = Vec::with_capacity(cycles_n as usize);
+    for _ in 0..cycles_n {
+        let (mut sum, mut k) = (0.0, 0);
+        for _ in 0..cycle / every {
+            sim.run_collisions(every, &mut ());
+            sum += circulation(&sim);
+            k += 1;
+        }
+        cycles.push((sim.time(), sum / k as f64));
+    }
+    // the fields of the roll, over a further fifth of the run
+    let blocks = if mesh {
+        exit_on_input_error(measure(&mut sim, [16, 16], 4, collisions / 20)).blocks
+    } else {
+        Vec::new()
+    };
+    Run {
+        state,
+        cycles,
+        blocks,
+        collisions: sim.counters().collisions - c0,
+        seconds: clock.elapsed().as_secs_f64(),
+    }
+}
+
+fn headline(value: f64, stderr: Option<f64>, reference: Option<f64>, source: &str) -> Headline {
+    Headline {
+        value,
+        stderr,
+        reference,
+        source: source.into(),
+    }
+}
+
+fn histogram(c: &[f64], bins: usize) -> Vec<(f64, f64)> {
+    let lo = c.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = c.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let w = ((hi - lo) / bins as f64).max(1e-12);
+    let mut h = vec![0.0; bins];
+    for &x in c {
+        h[(((x - lo) / w) as usize).min(bins - 1)] += 1.0;
+    }
+    (0..bins)
+        .map(|k| (lo + (k as f64 + 0.5) * w, h[k] / (c.len() as f64 * w)))
+        .collect()
+}
+
+fn figure12(runs: &[Run], args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+    let dir = &args.out;
+    let rows: Vec<Vec<f64>> = runs
+        .iter()
+        .flat_map(|r| {
+            r.cycles
+                .iter()
+                .enumerate()
+                .map(move |(k, &(t, c))| vec![t, c, r.state.ra, k as f64])
+        })
+        .collect();
+    write_csv(dir, "circulation.csv", &["t", "C", "Ra", "cycle"], &rows)?;
+    let series = |f: &dyn Fn(&Run) -> Vec<(f64, f64)>| {
+        runs.iter()
+            .map(|r| {
+                Series::data(
+                    format!(
+                        "Ra = {}{}",
+                        r.state.ra,
+                        if r.convective() {
+                            ""
+                        } else {
+                            " (changes sign)"
+                        }
+                    ),
+                    f(r),
+                    None,
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    Panels {
+        charts: vec![
+            Chart {
+                title: format!(
+                    "Circulation, cycles of {} collisions (N = {}, ρ_A = {}, Fr = {})",
+                    args.cycle, runs[0].state.n, runs[0].state.density, runs[0].state.fr
+                ),
+                x_label: "cycle".into(),
+                y_label: "C (σ √(k_BT_b/m))".into(),
+                series: series(&|r| {
+                    r.cycles
+                        .iter()
+                        .enumerate()
+                        .map(|(k, c)| (k as f64, c.1))
+                        .collect()
+                }),
+            },
+            Chart {
+                title: "Histogram of the cycle means of C".into(),
+                x_label: "C".into(),
+                y_label: "probability density".into(),
+                series: series(&|r| histogram(&r.c_values(), 30)),
+            },
+        ],
+        columns: 2,
+    }
+    .write(dir, "circulation")?;
+    for r in runs.iter().filter(|r| !r.blocks.is_empty()) {
+        let grid = r.blocks[0].grid;
+        let vx = cell_means(&r.blocks, |f| f.velocity.x);
+        let vy = cell_means(&r.blocks, |f| f.velocity.y);
+        FieldMap {
+            title: format!("Ra = {}, Fr = {}: temperature", r.state.ra, r.state.fr),
+            grid,
+            scalar_label: "k_BT/k_BT_b".into(),
+            scalar: cell_means(&r.blocks, |f| f.temperature),
+            arrow_label: "velocity".into(),
+            arrows: vx.iter().zip(&vy).map(|(&x, &y)| Vec2::new(x, y)).collect(),
+        }
+        .write(dir, &format!("roll_ra{}", r.state.ra))?;
+    }
+    let mut summary = Summary::default();
+    inputs(&mut summary, args, &runs[0].state);
+    summary.input("ra", runs.iter().map(|r| r.state.ra).collect::<Vec<_>>());
+    costs(&mut summary, runs);
+    for (k, r) in runs.iter().enumerate() {
+        let c = r.c_values();
+        let (m, s) = mean_stderr(&c.iter().map(|x| x.abs()).collect::<Vec<_>>());
+        let key = if k == 0 {
+            "circulation".to_string()
+        } else {
+            format!("circulation_ra{}", r.state.ra)
+        };
+        summary.result(
+            &key,
+            headline(
+                m,
+                s,
+                None,
+                &format!(
+                    "mean |C| over {} cycles at Ra = {} ({}); stderr treats cycles as independent",
+                    c.len(),
+                    r.state.ra,
+                    if r.convective() {
+                        "convective: C kept its sign"
+                    } else {
+                        "C changed sign"
+                    }
+                ),
+            ),
+        );
+        summary.result(
+            &format!("c2_ra{}", r.state.ra),
+            headline(r.c2(), None, None, "⟨C²⟩ over the cycles"),
+        );
+    }
+    let path = summary.write(dir)?;
+    for r in runs {
+        println!(
+            "  Ra = {:6}: ΔT = {:.4}, g = {:.5}; ⟨C²⟩ = {:.3}, rms(C) = {:.3}, {}  [{} collisions, {:.1} s]",
+            r.state.ra,
+            r.state.delta_t(),
+            r.state.g(),
+            r.c2(),
+            r.rms(),
+            if r.convective() {
+                "convective"
+            } else {
+                "C changes sign"
+            },
+            r.collisions,
+            r.seconds
+        );
+    }
+    println!("wrote {} and circulation.csv, plots", path.display());
+    Ok(())
+}
+
+fn inputs(s: &mut Summary, args: &Args, state: &State) {
+    s.input("n", state.n);
+    s.input("density", state.density);
+    s.input("fr", state.fr);
+    s.input("j", j_factor(state.density));
+    s.input("cycle", args.cycle);
+    s.input("seed", args.seed);
+    s.input("quick", args.quick);
+    s.input("onset", args.onset);
+}
+
+fn costs(s: &mut Summary, runs: &[Run]) {
+    let collisions: u64 = runs.iter().map(|r| r.collisions).sum();
+    let seconds: f64 = runs.iter().map(|r| r.seconds).sum();
+    s.run("collisions", collisions);
+    s.run("cpu_seconds", seconds);
+    s.run("collisions_per_second", collisions as f64 / seconds);
+    s.run(
+        "note",
+        "collisions count the measured cycles; seconds include relaxation; one core per run",
+    );
+}
+
+/// Weighted least squares of C² = b + a·max(0, Ra − Ra_c) over (Ra, C², error) points: for each
+/// Ra_c on a fine grid, a and b are linear; the best Ra_c minimizes χ², and its error is half the
+/// width of the interval where χ² stays within 1 of the minimum (χ² scaled to one per degree of
+/// freedom when the errors undershoot the scatter).
+fn onset_fit(points: &[(f64, f64, f64)]) -> (f64, f64, f64, f64) {
+    let chi2 = |rc: f64| -> (f64, f64, f64) {
+        let w: Vec<f64> = points
+            .iter()
+            .map(|p| 1.0 / (p.2 * p.2).max(1e-12))
+            .collect();
+        let xs: Vec<f64> = points.iter().map(|p| (p.0 - rc).max(0.0)).collect();
+        let sw: f64 = w.iter().sum();
+        let mx = xs.iter().zip(&w).map(|(x, w)| w * x).sum::<f64>() / sw;
+        let my = points.iter().zip(&w).map(|(p, w)| w * p.1).sum::<f64>() / sw;
+        let sxx: f64 = xs.iter().zip(&w).map(|(x, w)| w * (x - mx).powi(2)).sum();
+        let sxy: f64 = xs
+            .iter()
+            .zip(points)
+            .zip(&w)
+            .map(|((x, p), w)| w * (x - mx) * (p.1 - my))
+            .sum();
+        let a = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+        let b = my - a * mx;
+        let c: f64 = xs
+            .iter()
+            .zip(points)
+            .zip(&w)
+            .map(|((x, p), w)| w * (p.1 - b - a * x).powi(2))
+            .sum();
+        (c, a, b)
+    };
+    let lo = points.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
+    let hi = points.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max);
+    let fits: Vec<(f64, (f64, f64, f64))> = (0..=2000)
+        .map(|k| lo + (hi - lo) * k as f64 / 2000.0)
+        .map(|rc| (rc, chi2(rc)))
+        .collect();
+    let (best, (c_min, a, b)) = fits
+        .iter()
+        .copied()
+        .min_by(|x, y| x.1.0.total_cmp(&y.1.0))
+        .expect("points");
+    let scale = (c_min / (points.len() as f64 - 3.0).max(1.0)).max(1.0);
+    let within: Vec<f64> = fits
+        .iter()
+        .filter(|f| (f.1.0 - c_min) / scale <= 1.0)
+        .map(|f| f.0)
+        .collect();
+    let spread = 0.5 * (within.last().unwrap_or(&best) - within.first().unwrap_or(&best));
+    (best, spread, a, b)
+}
+
+fn onset(args: &Args, base: State) -> Result<(), Box<dyn std::error::Error>> {
+    let ras: Vec<f64> = if !args.ra.is_empty() {
+        args.ra.clone()
+    } else if args.quick {
+        vec![150.0, 300.0, 450.0]
+    } else {
+        (0..30).map(|k| 300.0 + 50.0 * k as f64).collect()
+    };
+    let (relax, collisions) = plan(args, 10_000_000);
+    let jobs: Vec<(State, u64)> = ras
+        .iter()
+        .flat_map(|&ra| (0..args.runs as u64).map(move |k| (State { ra, ..base }, k)))
+        .collect();
+    for (s, _) in &jobs {
+        exit_on_input_error(s.check());
+    }
+    let clock = Instant::now();
+    let runs: Vec<Run> = jobs
+        .par_iter()
+        .map(|&(s, k)| run(s, relax, collisions, args.cycle, false, args.seed + k))
+        .collect();
+    let wall = clock.elapsed().as_secs_f64();
+    // per Ra: the mean over initial conditions of ⟨C²⟩ and rms(C), and how many kept their sign
+    let per_ra: Vec<Vec<f64>> = ras
+        .iter()
+        .map(|&ra| {
+            let rs: Vec<&Run> = runs.iter().filter(|r| r.state.ra == ra).collect();
+            let (c2, c2e) = mean_stderr(&rs.iter().map(|r| r.c2()).collect::<Vec<_>>());
+            let (rms, rmse) = mean_stderr(&rs.iter().map(|r| r.rms()).collect::<Vec<_>>());
+            let conv = rs.iter().filter(|r| r.convective()).count();
+            vec![
+                ra,
+                c2,
+                c2e.unwrap_or(f64::NAN),
+                rms,
+                rmse.unwrap_or(f64::NAN),
+                conv as f64,
+                rs.len() as f64,
+            ]
+        })
+        .collect();
+    write_csv(
+        &args.out,
+        "onset.csv",
+        &[
+            "Ra",
+            "C2",
+            "C2_stderr",
+            "rms_C",
+            "rms_C_stderr",
+            "convective_runs",
+            "runs",
+        ],
+        &per_ra,
+    )?;
+    let runs_rows: Vec<Vec<f64>> = runs
+        .iter()
+        .map(|r| {
+            vec![
+                r.state.ra,
+                r.c2(),
+                r.rms(),
+                f64::from(u8::from(r.convective())),
+            ]
+        })
+        .collect();
+    write_csv(
+        &args.out,
+        "onset_runs.csv",
+        &["Ra", "C2", "rms_C", "convective"],
+        &runs_rows,
+    )?;
+    let (rc, rc_err, a, b) = onset_fit(
+        &per_ra
+            .iter()
+            .map(|r| (r[0], r[1], r[2]))
+            .collect::<Vec<_>>(),
+    );
+    let ob = 8.0 * PI.powi(4);
+    let hi = ras.iter().copied().fold(0.0, f64::max);
+    let lo = ras.iter().copied().fold(f64::INFINITY, f64::min);
+    Panels {
+        charts: vec![
+            Chart {
+                title: format!(
+                    "Onset at Fr = {}: ⟨C²⟩ against Ra (N = {}, ρ_A = {})",
+                    base.fr, base.n, base.density
+                ),
+                x_label: "Ra (eq 95)".into(),
+                y_label: "⟨C²⟩".into(),
+                series: vec![
+                    Series::data(
+                        format!("mean of {} initial conditions", args.runs),
+                        per_ra.iter().map(|r| (r[0], r[1])).collect(),
+                        Some(per_ra.iter().map(|r| r[2]).collect()),
+                    ),
+                    Series::line(
+                        format!("fit: Ra_c = {rc:.0} ± {rc_err:.0}"),
+                        [lo, rc, hi]
+                            .iter()
+                            .map(|&x| (x, b + a * (x - rc).max(0.0)))
+                            .collect(),
+                    ),
+                    Series::line(
+                        "Oberbeck–Boussinesq, stress-free: 8π⁴ = 779",
+                        vec![
+                            (ob, 0.0),
+                            (ob, per_ra.iter().map(|r| r[1]).fold(0.0, f64::max)),
+                        ],
+                    ),
+                ],
+            },
+            Chart {
+                title: "Fluctuations of C, and runs that kept their sign".into(),
+                x_label: "Ra".into(),
+                y_label: "rms(C); fraction convective × max rms".into(),
+                series: {
+                    let top = per_ra.iter().map(|r| r[3]).fold(0.0, f64::max);
+                    vec![
+                        Series::data(
+                            "rms(C)",
+                            per_ra.iter().map(|r| (r[0], r[3])).collect(),
+                            Some(per_ra.iter().map(|r| r[4]).collect()),
+                        ),
+                        Series::data(
+                            "fraction of runs convective (scaled)",
+                            per_ra.iter().map(|r| (r[0], top * r[5] / r[6])).collect(),
+                            None,
+                        ),
+                    ]
+                },
+            },
+        ],
+        columns: 2,
+    }
+    .write(&args.out, "onset")?;
+    let mut summary = Summary::default();
+    inputs(&mut summary, args, &base);
+    summary.input("ra", ras.clone());
+    summary.input("runs_per_ra", args.runs);
+    summary.input("relax_collisions", relax);
+    summary.input("collisions_per_run", collisions);
+    costs(&mut summary, &runs);
+    summary.run("wall_seconds", wall);
+    summary.result(
+        "Ra_c",
+        headline(
+            rc,
+            Some(rc_err),
+            Some(712.0),
+            "weighted least squares of ⟨C²⟩ = b + a·max(0, Ra − Ra_c) over the Ra points (mean of the initial conditions, their standard error); error from Δχ² = 1; notes eq 96: 712 ± 56 (Fr = 1, N = 1600, ρ̄_A = 0.25)",
+        ),
+    );
+    summary.result(
+        "Ra_c_oberbeck_boussinesq",
+        headline(
+            ob,
+            None,
+            None,
+            "8π⁴: one roll in a square box with stress-free walls",
+        ),
+    );
+    let path = summary.write(&args.out)?;
+    println!(
+        "convection onset at Fr = {}, N = {}, ρ_A = {}: {} runs, {} collisions in {:.0} s on {} threads",
+        base.fr,
+        base.n,
+        base.density,
+        runs.len(),
+        runs.iter().map(|r| r.collisions).sum::<u64>(),
+        wall,
+        rayon::current_num_threads()
+    );
+    for r in &per_ra {
+        println!(
+            "  Ra = {:6.0}: ⟨C²⟩ = {:8.3} ± {:.3}, rms(C) = {:.3}, convective in {}/{}",
+            r[0], r[1], r[2], r[3], r[5], r[6]
+        );
+    }
+    println!(
+        "  Ra_c = {rc:.0} ± {rc_err:.0} (notes eq 96: 712 ± 56; Oberbeck–Boussinesq 8π⁴ = {ob:.0})"
+    );
+    println!("wrote {} and onset.csv, onset.png", path.display());
+    Ok(())
+}
+
+/// The Ra values of the Fig. 12 runs: the notes' convective and marginal cases, or with `--quick`
+/// (N = 400, which cannot reach them) two below that system's largest Ra.
+fn default_ras(args: &Args) -> Vec<f64> {
+    if args.quick {
+        vec![550.0, 350.0]
+    } else {
+        vec![1200.0, 810.0]
+    }
+}
+
+/// Relaxation and measured collisions per run.
+fn plan(args: &Args, measured: u64) -> (u64, u64) {
+    let relax = args
+        .relax
+        .unwrap_or(if args.quick { 500_000 } else { 10_000_000 });
+    let collisions = args
+        .collisions
+        .unwrap_or(if args.quick { 1_000_000 } else { measured });
+    (relax, collisions)
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Args = parse_args();
+    let base = State {
+        n: if args.quick { args.n.min(400) } else { args.n },
+        density: args.density,
+        ra: args.ra.first().copied().unwrap_or(default_ras(&args)[0]),
+        fr: args.fr,
+    };
+    exit_on_input_error(base.check());
+    if !(1_000..=100_000_000).contains(&args.cycle) {
+        exit_on_input_error::<(), _>(Err(InputError::range(
+            "cycle",
+            args.cycle,
+            "1000 … 10⁸ collisions",
+        )));
+    }
+    if !(1..=64).contains(&args.runs) {
+        exit_on_input_error::<(), _>(Err(InputError::range("runs", args.runs, "1 … 64")));
+    }
+    if args.collisions.is_some_and(|c| c < 4 * args.cycle) {
+        exit_on_input_error::<(), _>(Err(InputError::range(
+            "collisions",
+            args.collisions.unwrap_or(0),
+            format!("≥ 4 cycles = {}", 4 * args.cycle),
+        )));
+    }
+    if args.onset {
+        return onset(&args, base);
+    }
+    let ras = if args.ra.is_empty() {
+        default_ras(&args)
+    } else {
+        args.ra.clone()
+    };
+    let states: Vec<State> = ras.iter().map(|&ra| State { ra, ..base }).collect();
+    for s in &states {
+        exit_on_input_error(s.check());
+    }
+    let (relax, collisions) = plan(&args, 51_200_000);
+    println!(
+        "convection, N = {}, ρ_A = {}, Fr = {}: J = {:.4}, relaxation τ = {:.0}",
+        base.n,
+        base.density,
+        base.fr,
+        j_factor(base.density),
+        thermal_relaxation_time(base.side(), base.density, 1.0 - 0.5 * base.delta_t())
+    );
+    let runs: Vec<Run> = states
+        .par_iter()
+        .map(|&s| run(s, relax, collisions, args.cycle, true, args.seed))
+        .collect();
+    figure12(&runs, &args)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_onset_fit_finds_the_knee_of_a_hockey_stick() {
+        // C² = 3 + 0.02 (Ra − 700) above 700, with ±2 % wiggles
+        let points: Vec<(f64, f64, f64)> = (0..30)
+            .map(|k| {
+                let ra = 300.0 + 50.0 * k as f64;
+                let y = 3.0 + 0.02 * (ra - 700.0).max(0.0);
+                (ra, y * (1.0 + 0.02 * (k as f64 * 1.7).sin()), 0.05 * y)
+            })
+            .collect();
+        let (rc, err, a, b) = onset_fit(&points);
+        assert!((rc - 700.0).abs() < 25.0 && err < 60.0, "{rc} ± {err}");
+        assert!((a - 0.02).abs() < 0.002 && (b - 3.0).abs() < 0.2, "{a} {b}");
+    }
+
+    #[test]
+    fn j_is_the_dilute_gas_value_at_low_density() {
+        // ideal gas: α = 1/T, c_p = 2, η₀ = 0.511/√π, k₀ = 2.058/√π, so J = 2n π/(0.511 × 2.058)
+        let rho = 1e-6;
+        let n = 4.0 * rho / PI;
+        let dilute = 2.0 * n * PI / (0.511 * 2.058);
+        assert!((j_factor(rho) / dilute - 1.0).abs() < 1e-4);
+    }
+}
