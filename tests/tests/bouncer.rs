@@ -112,3 +112,42 @@ fn the_straightforward_program_follows_the_same_bounces() {
         assert!((x - y).abs() < 1e-7, "bounce {k}: {x} vs {y}");
     }
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
+
+    /// Inelastic impacts never stall the bouncer (issue: reliability): whatever the amplitude,
+    /// restitution and start, time keeps moving, every event is finite, and a ball that chatters
+    /// down either sticks (and leaves again when A > 1) or rests for ever (A ≤ 1), in finitely many
+    /// events.
+    #[test]
+    fn the_bouncer_never_stalls(
+        a in 0.05f64..8.0, eta in 0.0f64..1.0, phase in 0.0f64..TAU, v in 0.0f64..5.0,
+    ) {
+        let Ok(mut ball) = Bouncer::new(a, eta, phase, v) else { return Ok(()) };
+        let mut last = ball.t0;
+        let mut since = (0usize, last);
+        for k in 0..20_000 {
+            match ball.step() {
+                Next::StuckForever => {
+                    proptest::prop_assert!(a <= 1.0, "A = {a} > 1 rests for ever");
+                    return Ok(());
+                }
+                Next::Bounce { t, v_out } => {
+                    proptest::prop_assert!(t.is_finite() && v_out.is_finite());
+                    proptest::prop_assert!(t >= last, "time went back: {last} → {t}");
+                    last = t;
+                }
+                Next::Sticks { t } => {
+                    proptest::prop_assert!(t.is_finite() && t >= last);
+                    last = t;
+                }
+            }
+            // a thousand events must cover some time: chattering converges, it does not freeze
+            if k - since.0 == 1000 {
+                proptest::prop_assert!(last > since.1, "stalled at t = {last}");
+                since = (k, last);
+            }
+        }
+    }
+}
