@@ -7,12 +7,15 @@
 //! (f64 as their exact bits). A file that is not a checkpoint, of another version or program,
 //! truncated, or corrupted is refused with an error that says which.
 
+use rayon::prelude::*;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Bumped whenever the layout of any saved state changes.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 const MAGIC: &[u8; 8] = b"EDMDCKPT";
 
 /// Why a checkpoint could not be written or read.
@@ -111,6 +114,78 @@ pub fn load<T: DeserializeOwned>(path: &Path, program: &str) -> Result<T, Checkp
         )));
     }
     Ok(state)
+}
+
+/// A run that advances in steps (a block, a sample of a relaxation curve) and can be saved between
+/// any two of them.
+pub trait Resumable: Serialize + DeserializeOwned + Send {
+    /// Advances by one step; false once the run is complete (then it does nothing).
+    fn advance(&mut self) -> bool;
+    /// Where the run stands, for the message printed when it is interrupted.
+    fn progress(&self) -> String;
+}
+
+/// How a binary's runs are saved: at their end with `--checkpoint FILE`, and on Ctrl-C (to that
+/// file, or to `interrupted.ckpt` in the output folder) at the next step of every run.
+pub struct Session {
+    program: &'static str,
+    file: Option<PathBuf>,
+    fallback: PathBuf,
+    interrupted: Arc<AtomicBool>,
+}
+
+impl Session {
+    /// Installs the Ctrl-C handler: from now on Ctrl-C asks the runs to stop and be saved.
+    pub fn new(program: &'static str, file: Option<PathBuf>, out: &Path) -> Self {
+        let interrupted = Arc::new(AtomicBool::new(false));
+        let flag = interrupted.clone();
+        // one handler per process: a second session in the same process shares the first's flag
+        let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
+        Session {
+            program,
+            file,
+            fallback: out.join("interrupted.ckpt"),
+            interrupted,
+        }
+    }
+
+    /// The context (what the runs are runs of: parameters, plans) and the runs saved in `file` by
+    /// this program.
+    pub fn resume<C: DeserializeOwned, R: Resumable>(
+        &self,
+        file: &Path,
+    ) -> Result<(C, Vec<R>), CheckpointError> {
+        load(file, self.program)
+    }
+
+    /// Advances every run to completion, in parallel. On Ctrl-C the runs are saved with `context`
+    /// and the process exits with code 130, writing no results; at the end they are saved if
+    /// `--checkpoint` asked.
+    pub fn run<C: Serialize, R: Resumable>(
+        &self,
+        context: &C,
+        mut runs: Vec<R>,
+    ) -> Result<Vec<R>, CheckpointError> {
+        runs.par_iter_mut().for_each(|r| {
+            while !self.interrupted.load(Ordering::SeqCst) && r.advance() {}
+        });
+        if self.interrupted.load(Ordering::SeqCst) {
+            let file = self.file.clone().unwrap_or_else(|| self.fallback.clone());
+            save(&file, self.program, &(context, &runs))?;
+            let progress: Vec<String> = runs.iter().map(R::progress).collect();
+            eprintln!(
+                "interrupted ({}): the state is in {}; continue with --resume {}",
+                progress.join("; "),
+                file.display(),
+                file.display()
+            );
+            std::process::exit(130);
+        }
+        if let Some(file) = &self.file {
+            save(file, self.program, &(context, &runs))?;
+        }
+        Ok(runs)
+    }
 }
 
 #[cfg(test)]

@@ -4,6 +4,7 @@
 mod common;
 use common::{assert_refused, header, quick};
 use serde_json::Value;
+use std::path::Path;
 
 fn value(s: &Value, key: &str) -> (f64, f64) {
     let r = &s["results"][key];
@@ -132,8 +133,99 @@ fn convection_measures_the_circulation_and_finds_an_onset() {
     let rc = value(&s, "Ra_c").0;
     assert!(rc > 0.0 && rc < 600.0, "{rc}");
     assert!(header(onset.path(), "onset.csv").starts_with("Ra,C2,C2_stderr"));
+    // a saved set of runs gives the same results when resumed
+    let ckpt = onset.path().join("onset.ckpt");
+    let again = onset.path().join("again");
+    let first = quick(
+        bin,
+        &["--onset", "--checkpoint", ckpt.to_str().unwrap()],
+        &onset.path().join("first"),
+    );
+    let out = common::run(
+        bin,
+        &[
+            "--resume",
+            ckpt.to_str().unwrap(),
+            "--out",
+            again.to_str().unwrap(),
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let resumed: Value =
+        serde_json::from_str(&std::fs::read_to_string(again.join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(first["results"], resumed["results"]);
+    assert_refused(
+        bin,
+        &["--resume", ckpt.to_str().unwrap(), "--fr", "2"],
+        "--fr",
+    );
     assert_refused(bin, &["--ra", "5000"], "ra");
     assert_refused(bin, &["--fr", "0"], "fr");
     assert_refused(bin, &["--cycle", "10"], "cycle");
     assert_refused(bin, &["--density", "0.7"], "density");
+}
+
+#[test]
+fn a_resumed_conduction_run_is_bit_for_bit_the_uninterrupted_one() {
+    let bin = env!("CARGO_BIN_EXE_conduction");
+    let dir = tempfile::tempdir().unwrap();
+    let p = |k: &str| dir.path().join(k).to_str().unwrap().to_string();
+    let ok = |args: &[&str]| {
+        let out = common::run(bin, args);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    let base = ["--n", "300", "--relax", "3", "--runs", "2"];
+    // eight blocks of 40 000 collisions in one go, or four and then four more
+    let mut whole = base.to_vec();
+    whole.extend(["--collisions", "320000", "--blocks", "8", "--out"]);
+    let whole_dir = p("whole");
+    whole.push(&whole_dir);
+    ok(&whole);
+    let (ckpt, first_dir, second_dir) = (p("run.ckpt"), p("first"), p("second"));
+    let mut first = base.to_vec();
+    first.extend([
+        "--collisions",
+        "160000",
+        "--blocks",
+        "4",
+        "--checkpoint",
+        &ckpt,
+        "--out",
+        &first_dir,
+    ]);
+    ok(&first);
+    ok(&[
+        "--resume",
+        &ckpt,
+        "--collisions",
+        "320000",
+        "--out",
+        &second_dir,
+    ]);
+    let results = |d: &str| {
+        let s: Value = serde_json::from_str(
+            &std::fs::read_to_string(Path::new(d).join("summary.json")).unwrap(),
+        )
+        .unwrap();
+        s["results"].clone()
+    };
+    assert_eq!(results(&whole_dir), results(&second_dir));
+    for f in ["profiles.csv", "cells.csv", "relaxation.csv"] {
+        assert_eq!(
+            std::fs::read(Path::new(&whole_dir).join(f)).unwrap(),
+            std::fs::read(Path::new(&second_dir).join(f)).unwrap(),
+            "{f}"
+        );
+    }
+    assert_refused(bin, &["--resume", &ckpt, "--ct", "0.3"], "--ct");
+    assert_refused(bin, &["--sweep", "ct", "--checkpoint", &ckpt], "checkpoint");
 }

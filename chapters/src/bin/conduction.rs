@@ -16,19 +16,21 @@
 //! derives it and resolves the notes' footnote); the relaxation curve measures it. `--sweep` runs the
 //! studies of Figs 9–11 (ratio against C_t*, ρ̄_A and N).
 
+use chapters::checkpoint::{Resumable, Session};
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::stationary::{collisions_in, measure, over, thermal_relaxation_time};
+use chapters::stationary::{collisions_in, over, thermal_relaxation_time};
 use chapters::{exit_on_input_error, parse_args};
 use clap::{Parser, ValueEnum};
 use engine::hydrostatics::{Column, Profiles};
-use engine::mesh::Block;
+use engine::mesh::{Block, Mesh};
 use engine::stats::mean_stderr;
 use engine::{Counters, Flight, Free, Gravity, InputError, Scene, Side, Simulation, Wall, Walls};
 use engine::{init, theory};
 use rand::SeedableRng;
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -83,6 +85,14 @@ struct Args {
     /// a short pilot run measures ΔT*/ΔT and sets g. The density sweep always holds Fr* = H(ρ̄_A).
     #[arg(long)]
     fr_star: bool,
+    /// Save the state of every initial condition to this file at the end (or on Ctrl-C), to
+    /// continue with --resume. Single states only.
+    #[arg(long)]
+    checkpoint: Option<PathBuf>,
+    /// Continue the runs saved in this file (to their planned end, or to --collisions per initial
+    /// condition); the result is bit for bit that of an uninterrupted run.
+    #[arg(long)]
+    resume: Option<PathBuf>,
     /// A study of the conductivity ratio instead of one state.
     #[arg(long, value_enum)]
     sweep: Option<Sweep>,
@@ -102,7 +112,7 @@ struct Args {
 }
 
 /// One macroscopic state: what the user controls.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 struct State {
     n: usize,
     density: f64,
@@ -159,7 +169,7 @@ impl State {
 }
 
 /// How long to run, in collisions.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 struct Plan {
     relax: u64,
     blocks: usize,
@@ -201,41 +211,139 @@ fn build<F: Flight>(state: &State, flight: F, seed: u64) -> Result<Simulation<F>
 }
 
 // ANCHOR: run
-fn run_with<F: Flight>(state: &State, plan: Plan, mesh: usize, flight: F, seed: u64) -> Run {
-    let clock = Instant::now();
-    let mut sim = exit_on_input_error(build(state, flight, seed));
-    let tau = state.tau();
-    let samples = 200u64;
-    // the heat content: only the walls change it, so it relaxes with the thermal modes (the
-    // disks are brought to the present at each sample, as the recorded runs were)
-    let energy = |sim: &mut Simulation<F>| {
+/// One initial condition on its way: relaxing (recording the relaxation curve), then measured in
+/// blocks on the mesh. It advances a sample or a block at a time, and can be saved in between.
+#[derive(Serialize, Deserialize)]
+struct Progress<F: Flight> {
+    sim: Simulation<F>,
+    tau: f64,
+    plan: Plan,
+    mesh_cells: usize,
+    /// (time/τ, energy per disk, kinetic plus gravitational) during the relaxation.
+    relaxation: Vec<(f64, f64)>,
+    mesh: Option<Mesh<F>>,
+    seconds: f64,
+}
+
+/// Samples of the relaxation curve.
+const RELAXATION_SAMPLES: usize = 200;
+
+impl<F: Flight> Progress<F> {
+    fn new(state: &State, plan: Plan, mesh_cells: usize, flight: F, seed: u64) -> Self {
+        let mut sim = exit_on_input_error(build(state, flight, seed));
+        let relaxation = vec![(0.0, Self::energy(&mut sim))];
+        Progress {
+            sim,
+            tau: state.tau(),
+            plan,
+            mesh_cells,
+            relaxation,
+            mesh: None,
+            seconds: 0.0,
+        }
+    }
+
+    /// The heat content per disk: only the walls change it, so it relaxes with the thermal modes
+    /// (the disks are brought to the present at each sample, as the recorded runs were).
+    fn energy(sim: &mut Simulation<F>) -> f64 {
         sim.sync(&mut ());
         (sim.kinetic_energy() + sim.potential_energy()) / sim.len() as f64
-    };
-    let mut relaxation = vec![(0.0, energy(&mut sim))];
-    for _ in 0..samples {
-        sim.run_collisions(plan.relax.div_ceil(samples), &mut ());
-        relaxation.push((sim.time() / tau, energy(&mut sim)));
     }
-    let measured =
-        exit_on_input_error(measure(&mut sim, [mesh, mesh], plan.blocks, plan.per_block));
-    Run {
-        blocks: measured.blocks,
-        relaxation,
-        counters: sim.counters(),
-        seconds: clock.elapsed().as_secs_f64(),
+
+    fn advance(&mut self) -> bool {
+        let clock = Instant::now();
+        let sim = &mut self.sim;
+        if self.relaxation.len() <= RELAXATION_SAMPLES {
+            sim.run_collisions(self.plan.relax.div_ceil(RELAXATION_SAMPLES as u64), &mut ());
+            let e = Self::energy(sim);
+            self.relaxation.push((sim.time() / self.tau, e));
+        } else {
+            let cells = [self.mesh_cells; 2];
+            let mesh = self
+                .mesh
+                .get_or_insert_with(|| exit_on_input_error(Mesh::new(cells, sim)));
+            if mesh.blocks().len() >= self.plan.blocks {
+                return false;
+            }
+            sim.run_collisions(self.plan.per_block, mesh);
+            mesh.close_block(sim);
+        }
+        self.seconds += clock.elapsed().as_secs_f64();
+        true
+    }
+
+    fn finish(self) -> Run {
+        Run {
+            blocks: self.mesh.map(|m| m.blocks().to_vec()).unwrap_or_default(),
+            relaxation: self.relaxation,
+            counters: self.sim.counters(),
+            seconds: self.seconds,
+        }
+    }
+}
+// ANCHOR_END: run
+
+/// An initial condition under gravity, or without it (Fr = 0).
+#[derive(Serialize, Deserialize)]
+enum Initial {
+    Free(Progress<Free>),
+    Gravity(Progress<Gravity>),
+}
+
+impl Initial {
+    fn new(state: &State, plan: Plan, mesh: usize, seed: u64) -> Self {
+        let g = state.g();
+        if g > 0.0 {
+            Initial::Gravity(Progress::new(state, plan, mesh, Gravity { g }, seed))
+        } else {
+            Initial::Free(Progress::new(state, plan, mesh, Free, seed))
+        }
+    }
+    fn finish(self) -> Run {
+        match self {
+            Initial::Free(p) => p.finish(),
+            Initial::Gravity(p) => p.finish(),
+        }
+    }
+    /// Extends (or keeps) the measurement to `blocks` blocks.
+    fn measure_blocks(&mut self, blocks: usize) {
+        match self {
+            Initial::Free(p) => p.plan.blocks = blocks,
+            Initial::Gravity(p) => p.plan.blocks = blocks,
+        }
     }
 }
 
-// ANCHOR_END: run
-
-fn run(state: &State, plan: Plan, mesh: usize, seed: u64) -> Run {
-    let g = state.g();
-    if g > 0.0 {
-        run_with(state, plan, mesh, Gravity { g }, seed)
-    } else {
-        run_with(state, plan, mesh, Free, seed)
+impl Resumable for Initial {
+    fn advance(&mut self) -> bool {
+        match self {
+            Initial::Free(p) => p.advance(),
+            Initial::Gravity(p) => p.advance(),
+        }
     }
+    fn progress(&self) -> String {
+        let (relaxed, blocks) = match self {
+            Initial::Free(p) => (
+                p.relaxation.len(),
+                p.mesh.as_ref().map_or(0, |m| m.blocks().len()),
+            ),
+            Initial::Gravity(p) => (
+                p.relaxation.len(),
+                p.mesh.as_ref().map_or(0, |m| m.blocks().len()),
+            ),
+        };
+        format!(
+            "relaxation {}/{RELAXATION_SAMPLES}, {blocks} blocks",
+            relaxed - 1
+        )
+    }
+}
+
+/// One initial condition run to its end.
+fn run(state: &State, plan: Plan, mesh: usize, seed: u64) -> Run {
+    let mut r = Initial::new(state, plan, mesh, seed);
+    while r.advance() {}
+    r.finish()
 }
 
 /// Least-squares parabola through (z, T) evaluated at `at`.
@@ -462,6 +570,51 @@ impl Outcome {
 }
 
 /// Runs `runs` independent initial conditions of `state` in parallel.
+/// One state, its initial conditions advanced under a checkpoint session: new, or resumed from
+/// `--resume` and measured up to `--collisions` per initial condition in blocks of the saved size.
+fn checkpointed_study(base: State, args: &Args) -> (Outcome, Plan) {
+    let session = Session::new(PROGRAM, args.checkpoint.clone(), &args.out);
+    let ((state, mut plan), mut runs): ((State, Plan), Vec<Initial>) = match &args.resume {
+        Some(file) => exit_on_input_error(session.resume(file)),
+        None => {
+            let state = if args.fr_star {
+                with_fr_star(base, args, args.seed)
+            } else {
+                base
+            };
+            let plan = plan_for(&state, args);
+            let runs = (0..args.runs as u64)
+                .map(|k| Initial::new(&state, plan, args.mesh, args.seed + k))
+                .collect();
+            ((state, plan), runs)
+        }
+    };
+    if let (Some(_), Some(c)) = (&args.resume, args.collisions) {
+        let blocks = (c / plan.per_block) as usize;
+        if blocks < plan.blocks {
+            exit_on_input_error::<(), _>(Err(InputError::range(
+                "collisions",
+                c,
+                format!(
+                    "≥ {} (the saved plan measures {} blocks of {})",
+                    plan.blocks as u64 * plan.per_block,
+                    plan.blocks,
+                    plan.per_block
+                ),
+            )));
+        }
+        plan.blocks = blocks;
+        for r in &mut runs {
+            r.measure_blocks(blocks);
+        }
+    }
+    let runs = exit_on_input_error(session.run(&(state, plan), runs));
+    (
+        Outcome::new(state, runs.into_iter().map(Initial::finish).collect()),
+        plan,
+    )
+}
+
 fn study(state: State, plan: Plan, args: &Args, seed: u64) -> Outcome {
     let runs = (0..args.runs as u64)
         .into_par_iter()
@@ -502,7 +655,30 @@ fn plan_for(state: &State, args: &Args) -> Plan {
     }
 }
 
+const PROGRAM: &str = "conduction";
+
+/// Flags that describe the run itself, which a resumed run takes from its checkpoint.
+const FIXED_BY_CHECKPOINT: [&str; 12] = [
+    "n", "density", "fr", "ct", "mesh", "relax", "measure", "runs", "blocks", "seed", "quick",
+    "fr_star",
+];
+
 fn check(args: &Args, state: &State) -> Result<(), InputError> {
+    if args.sweep.is_some() && (args.checkpoint.is_some() || args.resume.is_some()) {
+        return Err(InputError::Contradiction(
+            "checkpoint/resume: a --sweep runs many states; checkpoint single states".into(),
+        ));
+    }
+    if args.resume.is_some() {
+        for flag in FIXED_BY_CHECKPOINT {
+            if chapters::given_on_command_line::<Args>(flag) {
+                return Err(InputError::Contradiction(format!(
+                    "--{} with --resume: the saved run fixes it; give only --collisions, --out and --checkpoint",
+                    flag.replace('_', "-")
+                )));
+            }
+        }
+    }
     state.check()?;
     if !(4..=200).contains(&args.mesh) {
         return Err(InputError::range(
@@ -1189,9 +1365,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     match args.sweep {
         None => {
-            let state = settle(base);
-            let plan = plan_for(&state, &args);
-            let o = study(state, plan, &args, args.seed);
+            let (o, plan) = checkpointed_study(base, &args);
             write_state(&o, plan, &args)
         }
         Some(sweep) => {

@@ -13,17 +13,18 @@
 //! the roll); `--onset` sweeps Ra at fixed Fr with three initial conditions per point, classifies each
 //! run by the notes' sign-change rule and fits C² against Ra for Ra_c (eq 96).
 
+use chapters::checkpoint::{Resumable, Session};
 use chapters::fields::{FieldMap, cell_means};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::stationary::{measure, thermal_relaxation_time};
+use chapters::stationary::thermal_relaxation_time;
 use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
-use engine::mesh::Block;
+use engine::mesh::{Block, Mesh};
 use engine::stats::mean_stderr;
 use engine::{Gravity, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
 use rand::SeedableRng;
-use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -72,6 +73,13 @@ struct Args {
     /// A reduced run that finishes in seconds.
     #[arg(long)]
     quick: bool,
+    /// Save every run's state to this file at the end (or on Ctrl-C), to continue with --resume.
+    #[arg(long)]
+    checkpoint: Option<PathBuf>,
+    /// Continue the runs saved in this file to their planned end; the result is bit for bit that of
+    /// an uninterrupted run.
+    #[arg(long)]
+    resume: Option<PathBuf>,
 }
 
 const T_BOTTOM: f64 = 1.0;
@@ -91,7 +99,7 @@ pub fn j_factor(rho: f64) -> f64 {
 }
 
 /// One state: N, ρ_A, Ra and Fr, and what they fix.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 struct State {
     n: usize,
     density: f64,
@@ -157,14 +165,33 @@ fn circulation(sim: &Simulation<Gravity>) -> f64 {
     2.0 * PI * sum / sim.len() as f64
 }
 
-/// What one run measured.
+/// How long each run is, in collisions.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+struct Plan {
+    relax: u64,
+    collisions: u64,
+    cycle: u64,
+    /// Whether to measure the roll's fields on a mesh after the cycles.
+    mesh: bool,
+}
+
+/// Blocks of the roll's fields, each a twentieth of the measured collisions long.
+const FIELD_BLOCKS: usize = 4;
+
+/// One run, on its way or done: relaxing in cycle-long chunks, then measuring C in cycles, then
+/// (for the Fig. 12 runs) the roll's fields on a 16 × 16 mesh. It advances a chunk at a time and can
+/// be saved in between ([`Resumable`]).
+#[derive(Serialize, Deserialize)]
 struct Run {
     state: State,
+    plan: Plan,
+    sim: Simulation<Gravity>,
+    relaxed: u64,
+    /// Collisions when the measurement began.
+    c0: u64,
     /// Cycle means of C: (time, C).
     cycles: Vec<(f64, f64)>,
-    /// The roll's fields, when a mesh was asked for.
-    blocks: Vec<Block>,
-    collisions: u64,
+    mesh: Option<Mesh<Gravity>>,
     seconds: f64,
 }
 
@@ -195,60 +222,103 @@ fn sample_every(n: usize, cycle: u64) -> u64 {
     (n as u64 / 2).clamp(1, cycle)
 }
 
-fn run(state: State, relax: u64, collisions: u64, cycle: u64, mesh: bool, seed: u64) -> Run {
-    let clock = Instant::now();
-    let l = state.side();
-    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
-    let r = exit_on_input_error(init::positions(
-        state.n,
-        [l, l],
-        [false, false],
-        1.0,
-        init::Placement::Triangular,
-        &mut rng,
-    ));
-    let t_top = T_BOTTOM - state.delta_t();
-    let disks = init::disks_of_one_species(&r, 1.0, 0.5 * (T_BOTTOM + t_top), &mut rng);
-    let walls = Walls::new(
-        Wall::Specular,
-        Wall::Specular,
-        Wall::ThermalSlip {
-            temperature: T_BOTTOM,
-        },
-        Wall::ThermalSlip { temperature: t_top },
-    );
-    let mut sim = exit_on_input_error(Simulation::new(
-        &Scene::new(l, l, walls),
-        &disks,
-        Gravity { g: state.g() },
-        seed,
-    ));
-    sim.run_collisions(relax, &mut ());
-    let c0 = sim.counters().collisions;
-    let every = sample_every(state.n, cycle);
-    let cycles_n = collisions.div_ceil(cycle);
-    let mut cycles = Vec::with_capacity(cycles_n as usize);
-    for _ in 0..cycles_n {
-        let (mut sum, mut k) = (0.0, 0);
-        for _ in 0..cycle / every {
-            sim.run_collisions(every, &mut ());
-            sum += circulation(&sim);
-            k += 1;
+impl Run {
+    fn new(state: State, plan: Plan, seed: u64) -> Run {
+        let clock = Instant::now();
+        let l = state.side();
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+        let r = exit_on_input_error(init::positions(
+            state.n,
+            [l, l],
+            [false, false],
+            1.0,
+            init::Placement::Triangular,
+            &mut rng,
+        ));
+        let t_top = T_BOTTOM - state.delta_t();
+        let disks = init::disks_of_one_species(&r, 1.0, 0.5 * (T_BOTTOM + t_top), &mut rng);
+        let walls = Walls::new(
+            Wall::Specular,
+            Wall::Specular,
+            Wall::ThermalSlip {
+                temperature: T_BOTTOM,
+            },
+            Wall::ThermalSlip { temperature: t_top },
+        );
+        let sim = exit_on_input_error(Simulation::new(
+            &Scene::new(l, l, walls),
+            &disks,
+            Gravity { g: state.g() },
+            seed,
+        ));
+        Run {
+            state,
+            plan,
+            sim,
+            relaxed: 0,
+            c0: 0,
+            cycles: Vec::new(),
+            mesh: None,
+            seconds: clock.elapsed().as_secs_f64(),
         }
-        cycles.push((sim.time(), sum / k as f64));
     }
-    // the fields of the roll, over a further fifth of the run
-    let blocks = if mesh {
-        exit_on_input_error(measure(&mut sim, [16, 16], 4, collisions / 20)).blocks
-    } else {
-        Vec::new()
-    };
-    Run {
-        state,
-        cycles,
-        blocks,
-        collisions: sim.counters().collisions - c0,
-        seconds: clock.elapsed().as_secs_f64(),
+
+    /// The fields of the roll, if measured.
+    fn blocks(&self) -> &[Block] {
+        self.mesh.as_ref().map_or(&[], |m| m.blocks())
+    }
+
+    /// Collisions measured (cycles and fields).
+    fn collisions(&self) -> u64 {
+        self.sim.counters().collisions - self.c0
+    }
+}
+
+impl Resumable for Run {
+    fn advance(&mut self) -> bool {
+        let clock = Instant::now();
+        let (plan, sim) = (self.plan, &mut self.sim);
+        let cycles = plan.collisions.div_ceil(plan.cycle) as usize;
+        if self.relaxed < plan.relax {
+            let chunk = plan.cycle.min(plan.relax - self.relaxed);
+            sim.run_collisions(chunk, &mut ());
+            self.relaxed += chunk;
+            self.c0 = sim.counters().collisions;
+        } else if self.cycles.len() < cycles {
+            let every = sample_every(self.state.n, plan.cycle);
+            let (mut sum, mut k) = (0.0, 0);
+            for _ in 0..plan.cycle / every {
+                sim.run_collisions(every, &mut ());
+                sum += circulation(sim);
+                k += 1;
+            }
+            self.cycles.push((sim.time(), sum / k as f64));
+        } else if plan.mesh
+            && self
+                .mesh
+                .as_ref()
+                .is_none_or(|m| m.blocks().len() < FIELD_BLOCKS)
+        {
+            let mesh = self
+                .mesh
+                .get_or_insert_with(|| exit_on_input_error(Mesh::new([16, 16], sim)));
+            sim.run_collisions(plan.collisions / 20, mesh);
+            mesh.close_block(sim);
+        } else {
+            return false;
+        }
+        self.seconds += clock.elapsed().as_secs_f64();
+        true
+    }
+
+    fn progress(&self) -> String {
+        format!(
+            "Ra = {}: {} of {} relaxation collisions, {} cycles",
+            self.state.ra,
+            self.relaxed,
+            self.plan.relax,
+            self.cycles.len()
+        )
     }
 }
 
@@ -332,15 +402,15 @@ fn figure12(runs: &[Run], args: &Args) -> Result<(), Box<dyn std::error::Error>>
         columns: 2,
     }
     .write(dir, "circulation")?;
-    for r in runs.iter().filter(|r| !r.blocks.is_empty()) {
-        let grid = r.blocks[0].grid;
-        let vx = cell_means(&r.blocks, |f| f.velocity.x);
-        let vy = cell_means(&r.blocks, |f| f.velocity.y);
+    for r in runs.iter().filter(|r| !r.blocks().is_empty()) {
+        let grid = r.blocks()[0].grid;
+        let vx = cell_means(r.blocks(), |f| f.velocity.x);
+        let vy = cell_means(r.blocks(), |f| f.velocity.y);
         FieldMap {
             title: format!("Ra = {}, Fr = {}: temperature", r.state.ra, r.state.fr),
             grid,
             scalar_label: "k_BT/k_BT_b".into(),
-            scalar: cell_means(&r.blocks, |f| f.temperature),
+            scalar: cell_means(r.blocks(), |f| f.temperature),
             arrow_label: "velocity".into(),
             arrows: vx.iter().zip(&vy).map(|(&x, &y)| Vec2::new(x, y)).collect(),
         }
@@ -395,7 +465,7 @@ fn figure12(runs: &[Run], args: &Args) -> Result<(), Box<dyn std::error::Error>>
             } else {
                 "C changes sign"
             },
-            r.collisions,
+            r.collisions(),
             r.seconds
         );
     }
@@ -415,7 +485,7 @@ fn inputs(s: &mut Summary, args: &Args, state: &State) {
 }
 
 fn costs(s: &mut Summary, runs: &[Run]) {
-    let collisions: u64 = runs.iter().map(|r| r.collisions).sum();
+    let collisions: u64 = runs.iter().map(Run::collisions).sum();
     let seconds: f64 = runs.iter().map(|r| r.seconds).sum();
     s.run("collisions", collisions);
     s.run("cpu_seconds", seconds);
@@ -478,28 +548,26 @@ fn onset_fit(points: &[(f64, f64, f64)]) -> (f64, f64, f64, f64) {
     (best, spread, a, b)
 }
 
-fn onset(args: &Args, base: State) -> Result<(), Box<dyn std::error::Error>> {
-    let ras: Vec<f64> = if !args.ra.is_empty() {
+/// The Ra values of the onset sweep: the user's, or 300 … 1750 in steps of 50 (150 … 450 with
+/// `--quick`, whose N = 400 cannot go higher).
+fn onset_ras(args: &Args) -> Vec<f64> {
+    if !args.ra.is_empty() {
         args.ra.clone()
     } else if args.quick {
         vec![150.0, 300.0, 450.0]
     } else {
         (0..30).map(|k| 300.0 + 50.0 * k as f64).collect()
-    };
-    let (relax, collisions) = plan(args, 10_000_000);
-    let jobs: Vec<(State, u64)> = ras
-        .iter()
-        .flat_map(|&ra| (0..args.runs as u64).map(move |k| (State { ra, ..base }, k)))
-        .collect();
-    for (s, _) in &jobs {
-        exit_on_input_error(s.check());
     }
-    let clock = Instant::now();
-    let runs: Vec<Run> = jobs
-        .par_iter()
-        .map(|&(s, k)| run(s, relax, collisions, args.cycle, false, args.seed + k))
-        .collect();
-    let wall = clock.elapsed().as_secs_f64();
+}
+
+fn onset(
+    c: &Context,
+    runs: &[Run],
+    args: &Args,
+    wall: f64,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let (base, ras) = (c.base, &c.ras);
+    let (relax, collisions) = (c.plan.relax, c.plan.collisions);
     // per Ra: the mean over initial conditions of ⟨C²⟩ and rms(C), and how many kept their sign
     let per_ra: Vec<Vec<f64>> = ras
         .iter()
@@ -570,7 +638,7 @@ fn onset(args: &Args, base: State) -> Result<(), Box<dyn std::error::Error>> {
                 y_label: "⟨C²⟩".into(),
                 series: vec![
                     Series::data(
-                        format!("mean of {} initial conditions", args.runs),
+                        format!("mean of {} initial conditions", c.runs_per_ra),
                         per_ra.iter().map(|r| (r[0], r[1])).collect(),
                         Some(per_ra.iter().map(|r| r[2]).collect()),
                     ),
@@ -617,10 +685,10 @@ fn onset(args: &Args, base: State) -> Result<(), Box<dyn std::error::Error>> {
     let mut summary = Summary::default();
     inputs(&mut summary, args, &base);
     summary.input("ra", ras.clone());
-    summary.input("runs_per_ra", args.runs);
+    summary.input("runs_per_ra", c.runs_per_ra);
     summary.input("relax_collisions", relax);
     summary.input("collisions_per_run", collisions);
-    costs(&mut summary, &runs);
+    costs(&mut summary, runs);
     summary.run("wall_seconds", wall);
     summary.result(
         "Ra_c",
@@ -647,7 +715,7 @@ fn onset(args: &Args, base: State) -> Result<(), Box<dyn std::error::Error>> {
         base.n,
         base.density,
         runs.len(),
-        runs.iter().map(|r| r.collisions).sum::<u64>(),
+        runs.iter().map(Run::collisions).sum::<u64>(),
         wall,
         rayon::current_num_threads()
     );
@@ -711,33 +779,110 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             format!("≥ 4 cycles = {}", 4 * args.cycle),
         )));
     }
-    if args.onset {
-        return onset(&args, base);
+    if args.resume.is_some() {
+        for flag in FIXED_BY_CHECKPOINT {
+            if chapters::given_on_command_line::<Args>(flag) {
+                exit_on_input_error::<(), _>(Err(InputError::Contradiction(format!(
+                    "--{flag} with --resume: the saved runs fix it; give only --out and --checkpoint"
+                ))));
+            }
+        }
     }
-    let ras = if args.ra.is_empty() {
-        default_ras(&args)
-    } else {
-        args.ra.clone()
+    let session = Session::new(PROGRAM, args.checkpoint.clone(), &args.out);
+    let (context, runs) = match &args.resume {
+        Some(file) => exit_on_input_error(session.resume::<Context, Run>(file)),
+        None => {
+            let context = new_context(&args, base);
+            let runs = context.runs(args.seed);
+            (context, runs)
+        }
     };
-    let states: Vec<State> = ras.iter().map(|&ra| State { ra, ..base }).collect();
-    for s in &states {
-        exit_on_input_error(s.check());
+    if !args.onset && args.resume.is_none() {
+        let b = context.base;
+        println!(
+            "convection, N = {}, ρ_A = {}, Fr = {}: J = {:.4}, relaxation τ = {:.0}",
+            b.n,
+            b.density,
+            b.fr,
+            j_factor(b.density),
+            thermal_relaxation_time(b.side(), b.density, 1.0 - 0.5 * b.delta_t())
+        );
     }
-    let (relax, collisions) = plan(&args, 51_200_000);
-    println!(
-        "convection, N = {}, ρ_A = {}, Fr = {}: J = {:.4}, relaxation τ = {:.0}",
-        base.n,
-        base.density,
-        base.fr,
-        j_factor(base.density),
-        thermal_relaxation_time(base.side(), base.density, 1.0 - 0.5 * base.delta_t())
-    );
-    let runs: Vec<Run> = states
-        .par_iter()
-        .map(|&s| run(s, relax, collisions, args.cycle, true, args.seed))
-        .collect();
-    figure12(&runs, &args)
+    let clock = Instant::now();
+    let runs = exit_on_input_error(session.run(&context, runs));
+    let wall = clock.elapsed().as_secs_f64();
+    if context.onset {
+        onset(&context, &runs, &args, wall)
+    } else {
+        figure12(&runs, &args)
+    }
 }
+
+/// What a set of runs is: saved with them in a checkpoint.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Context {
+    base: State,
+    plan: Plan,
+    ras: Vec<f64>,
+    runs_per_ra: usize,
+    onset: bool,
+}
+
+impl Context {
+    /// The runs, each Ra with its initial conditions (seeds `seed`, `seed` + 1, …).
+    fn runs(&self, seed: u64) -> Vec<Run> {
+        self.ras
+            .iter()
+            .flat_map(|&ra| {
+                (0..self.runs_per_ra as u64)
+                    .map(move |k| Run::new(State { ra, ..self.base }, self.plan, seed + k))
+            })
+            .collect()
+    }
+}
+
+fn new_context(args: &Args, base: State) -> Context {
+    let (ras, runs_per_ra, measured) = if args.onset {
+        (onset_ras(args), args.runs, 10_000_000)
+    } else if args.ra.is_empty() {
+        (default_ras(args), 1, 51_200_000)
+    } else {
+        (args.ra.clone(), 1, 51_200_000)
+    };
+    for &ra in &ras {
+        exit_on_input_error(State { ra, ..base }.check());
+    }
+    let (relax, collisions) = plan(args, measured);
+    Context {
+        base,
+        plan: Plan {
+            relax,
+            collisions,
+            cycle: args.cycle,
+            mesh: !args.onset,
+        },
+        ras,
+        runs_per_ra,
+        onset: args.onset,
+    }
+}
+
+const PROGRAM: &str = "convection";
+
+/// Flags that describe the runs, which a resumed set takes from its checkpoint.
+const FIXED_BY_CHECKPOINT: [&str; 11] = [
+    "n",
+    "density",
+    "ra",
+    "fr",
+    "onset",
+    "relax",
+    "collisions",
+    "cycle",
+    "runs",
+    "seed",
+    "quick",
+];
 
 #[cfg(test)]
 mod tests {

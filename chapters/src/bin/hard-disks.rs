@@ -22,8 +22,6 @@ use rand::SeedableRng;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
@@ -161,6 +159,8 @@ struct Run {
     seed: u64,
     relax: u64,
     per_block: u64,
+    /// Blocks to measure in all.
+    target: usize,
     sim: Simulation,
     temperature: f64,
     z: Vec<f64>,
@@ -193,6 +193,7 @@ impl Run {
             seed: p.seed,
             relax: p.relax,
             per_block: p.collisions / p.blocks as u64,
+            target: p.blocks,
             temperature: sim.temperature(), // constant: elastic collisions in a periodic box
             c0: sim.counters(),
             t_start: sim.time(),
@@ -255,12 +256,23 @@ impl Run {
     }
 }
 
+impl checkpoint::Resumable for Run {
+    fn advance(&mut self) -> bool {
+        if self.blocks_done() >= self.target {
+            return false;
+        }
+        self.block();
+        true
+    }
+    fn progress(&self) -> String {
+        format!("{} of {} blocks", self.blocks_done(), self.target)
+    }
+}
+
 /// Builds, relaxes and measures one state in `p.blocks` blocks.
 fn run_state(density: f64, p: Params) -> Result<State, InputError> {
     let mut run = Run::start(density, p)?;
-    for _ in 0..p.blocks {
-        run.block();
-    }
+    while checkpoint::Resumable::advance(&mut run) {}
     Ok(run.finish())
 }
 
@@ -305,15 +317,17 @@ fn run_facts(summary: &mut Summary, states: &[State]) {
     summary.run("note", "wall_seconds and collisions_per_second cover the measured blocks, summed over states; one core per state");
 }
 
-/// The run of a single state: new, or resumed from a checkpoint; saved at the end with
-/// `--checkpoint`, or on Ctrl-C (to `--checkpoint`, else `interrupted.ckpt` in `--out`).
+/// The run of a single state: new, or resumed from a checkpoint and extended to `--collisions`;
+/// saved at the end with `--checkpoint`, or on Ctrl-C ([`checkpoint::Session`]).
 fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
-    // from here on Ctrl-C asks the run to save itself at the end of the current block
-    let interrupted = Arc::new(AtomicBool::new(false));
-    let flag = interrupted.clone();
-    ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst))?;
+    let session = checkpoint::Session::new(PROGRAM, args.checkpoint.clone(), &args.out);
     let mut run = match &args.resume {
-        Some(file) => exit_on_input_error(checkpoint::load::<Run>(file, PROGRAM)),
+        Some(file) => {
+            let ((), mut saved): ((), Vec<Run>) = exit_on_input_error(session.resume(file));
+            exit_on_input_error(saved.pop().ok_or_else(|| {
+                InputError::Contradiction(format!("resume: {} holds no run", file.display()))
+            }))
+        }
         None => exit_on_input_error(Run::start(args.density, p)),
     };
     let target = (p.collisions / run.per_block) as usize;
@@ -329,26 +343,8 @@ fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
             ),
         )));
     }
-    while run.blocks_done() < target {
-        if interrupted.load(Ordering::SeqCst) {
-            let file = args
-                .checkpoint
-                .clone()
-                .unwrap_or_else(|| args.out.join("interrupted.ckpt"));
-            checkpoint::save(&file, PROGRAM, &run)?;
-            eprintln!(
-                "interrupted after {} of {target} blocks: the state is in {}; continue with --resume {}",
-                run.blocks_done(),
-                file.display(),
-                file.display()
-            );
-            std::process::exit(130);
-        }
-        run.block();
-    }
-    if let Some(file) = &args.checkpoint {
-        checkpoint::save(file, PROGRAM, &run)?;
-    }
+    run.target = target;
+    let run = session.run(&(), vec![run])?.pop().expect("one run");
     let p = Params {
         n: run.n,
         collisions: target as u64 * run.per_block,
