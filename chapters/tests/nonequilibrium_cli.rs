@@ -41,10 +41,7 @@ fn conduction_balances_the_heat_and_reports_the_conductivity() {
     let k = value(&s, "k_ratio");
     assert!((k.0 - 1.05).abs() < 0.15 && k.1 < 0.1, "{k:?}");
     assert!(s["run"]["collisions_per_second"].as_f64().unwrap() > 0.0);
-    assert!(
-        header(dir.path(), "profiles.csv")
-            .starts_with("z,rho_A,rho_A_stderr,T,T_stderr,p,p_stderr,eos_ratio")
-    );
+    assert!(header(dir.path(), "profiles.csv").starts_with("z,rho_A,T,p,eos_ratio"));
     let h = header(dir.path(), "profiles.csv");
     for col in ["eos_ratio", "rho_A_navier_stokes", "T_navier_stokes"] {
         assert!(h.contains(col), "{col} in {h}");
@@ -100,7 +97,7 @@ fn thermal_slip_flows_towards_the_hot_wall() {
         "{v:?} against −{q8p:?}"
     );
     assert!(value(&s, "pressure").0 > 0.0);
-    assert!(header(dir.path(), "profile.csv").starts_with("z,T,T_stderr,v_z_wall"));
+    assert!(header(dir.path(), "profile.csv").starts_with("z,T,v_z_wall"));
     for f in [
         "velocity_field.png",
         "velocity_across.png",

@@ -804,8 +804,10 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
             row_stat(k, &eos),
         ];
         let mut r = vec![z];
+        // the headline columns first (DESIGN.md), then their errors, then the theory
+        r.extend(q.iter().map(|x| x.0));
+        r.extend(q.iter().map(|x| x.1));
         for (j, x) in q.iter().enumerate() {
-            r.extend([x.0, x.1]);
             prof[j].push((z, x.0, x.1));
         }
         r.extend(ns_row);
@@ -817,12 +819,12 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
         &[
             "z",
             "rho_A",
-            "rho_A_stderr",
             "T",
-            "T_stderr",
             "p",
-            "p_stderr",
             "eos_ratio",
+            "rho_A_stderr",
+            "T_stderr",
+            "p_stderr",
             "eos_ratio_stderr",
             "rho_A_navier_stokes",
             "T_navier_stokes",

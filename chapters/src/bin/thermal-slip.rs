@@ -311,7 +311,7 @@ fn write_system(o: &Outcome, dir: &Path) -> Result<(), Box<dyn std::error::Error
             let (v, ve) = wall_v(k);
             let (t, te) = over(&o.a.blocks, |b| b.row(k).temperature);
             let (tb, tbe) = over(&o.b.blocks, |b| b.row(k).temperature);
-            vec![grid.centre(1, k), t, te, v, ve, tb, tbe]
+            vec![grid.centre(1, k), t, v, te, ve, tb, tbe]
         })
         .collect();
     write_csv(
@@ -377,7 +377,7 @@ fn write_system(o: &Outcome, dir: &Path) -> Result<(), Box<dyn std::error::Error
             Series::data(
                 "[A], periodic sides",
                 rows.iter().map(|r| (r[0], r[1])).collect(),
-                Some(rows.iter().map(|r| r[2]).collect()),
+                Some(rows.iter().map(|r| r[3]).collect()),
             ),
             Series::data(
                 "[B], rows over the whole width",
