@@ -320,8 +320,8 @@ fn write_system(o: &Outcome, dir: &Path) -> Result<(), Box<dyn std::error::Error
         &[
             "z",
             "T",
-            "T_stderr",
             "v_z_wall",
+            "T_stderr",
             "v_z_wall_stderr",
             "T_B",
             "T_B_stderr",
