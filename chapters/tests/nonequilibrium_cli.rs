@@ -226,3 +226,52 @@ fn a_resumed_conduction_run_is_bit_for_bit_the_uninterrupted_one() {
     assert_refused(bin, &["--resume", &ckpt, "--ct", "0.3"], "--ct");
     assert_refused(bin, &["--sweep", "ct", "--checkpoint", &ckpt], "checkpoint");
 }
+
+#[test]
+fn an_interrupted_thermal_slip_computation_resumes_bit_for_bit() {
+    let bin = env!("CARGO_BIN_EXE_thermal-slip");
+    let dir = tempfile::tempdir().unwrap();
+    let whole = quick(bin, &[], &dir.path().join("whole"));
+    let ckpt = dir.path().join("ts.ckpt");
+    let child = std::process::Command::new(bin)
+        .args(["--quick", "--checkpoint", ckpt.to_str().unwrap(), "--out"])
+        .arg(dir.path().join("cut"))
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // stage [A] takes about a fifth of the run: this lands in [B] on this machine
+    std::thread::sleep(std::time::Duration::from_millis(2500));
+    let _ = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status();
+    let out = child.wait_with_output().unwrap();
+    let code = out.status.code();
+    assert!(
+        code == Some(130) || code == Some(0),
+        "{code:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let again = dir.path().join("again");
+    let out = common::run(
+        bin,
+        &[
+            "--resume",
+            ckpt.to_str().unwrap(),
+            "--out",
+            again.to_str().unwrap(),
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let resumed: Value =
+        serde_json::from_str(&std::fs::read_to_string(again.join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(whole["results"], resumed["results"]);
+    assert_eq!(
+        std::fs::read(dir.path().join("whole").join("profile.csv")).unwrap(),
+        std::fs::read(again.join("profile.csv")).unwrap()
+    );
+}

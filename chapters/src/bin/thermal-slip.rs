@@ -14,16 +14,17 @@
 //! v_z = −q/(8p) (eq 58). Both stages run several independent initial conditions in parallel;
 //! error bars are from blocks. `--table5` runs both systems of Table 5.
 
+use chapters::checkpoint::{CheckpointError, Resumable, Session};
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::stationary::{collisions_in, measure, over, thermal_relaxation_time};
+use chapters::stationary::{collisions_in, over, thermal_relaxation_time};
 use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
-use engine::mesh::Block;
+use engine::mesh::{Block, Mesh};
 use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
 use rand::SeedableRng;
-use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -73,12 +74,19 @@ struct Args {
     /// A reduced run that finishes in seconds.
     #[arg(long)]
     quick: bool,
+    /// Save the computation to this file at the end (or on Ctrl-C), to continue with --resume.
+    #[arg(long)]
+    checkpoint: Option<PathBuf>,
+    /// Continue the computation saved in this file to its planned end; the result is bit for bit
+    /// that of an uninterrupted run.
+    #[arg(long)]
+    resume: Option<PathBuf>,
 }
 
 const T_BOTTOM: f64 = 1.0;
 
 /// One system of Table 5.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 struct System {
     n: usize,
     density: f64,
@@ -166,7 +174,7 @@ impl System {
 }
 
 /// How long each stage runs, in collisions.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 struct Plan {
     relax: u64,
     blocks: usize,
@@ -175,55 +183,142 @@ struct Plan {
 }
 
 /// One stage's measurement, pooled over its initial conditions.
+#[derive(Serialize, Deserialize)]
 struct Stage {
     blocks: Vec<Block>,
     counters: Counters,
     seconds: f64,
 }
 
-fn stage(system: &System, sides: Option<&[f64]>, plan: Plan, runs: usize, seed: u64) -> Stage {
-    let per_block = if sides.is_none() {
-        plan.per_block_a
-    } else {
-        plan.per_block_b
-    };
-    let results: Vec<_> = (0..runs as u64)
-        .into_par_iter()
-        .map(|k| {
-            let clock = Instant::now();
-            let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed + k);
-            let l = system.side();
-            let periodic = [sides.is_none(), false];
-            let r = exit_on_input_error(init::positions(
-                system.n,
-                [l, l],
-                periodic,
-                1.0,
-                init::Placement::Random,
-                &mut rng,
-            ));
-            let disks = init::disks_of_one_species(&r, 1.0, system.mean_t(), &mut rng);
-            let mut sim: Simulation = exit_on_input_error(Simulation::new(
-                &system.scene(sides),
-                &disks,
-                Free,
-                seed + k,
-            ));
-            sim.run_collisions(plan.relax, &mut ());
-            let m = exit_on_input_error(measure(
-                &mut sim,
-                [system.mesh, system.mesh],
-                plan.blocks,
-                per_block,
-            ));
-            (m.blocks, sim.counters(), clock.elapsed().as_secs_f64())
-        })
-        .collect();
-    Stage {
-        blocks: results.iter().flat_map(|r| r.0.clone()).collect(),
-        counters: results.iter().fold(Counters::default(), |a, r| a + r.1),
-        seconds: results.iter().map(|r| r.2).sum(),
+/// One initial condition of one stage on its way: relaxing in block-long chunks, then measured in
+/// blocks on the mesh. It advances a chunk at a time and can be saved in between.
+#[derive(Serialize, Deserialize)]
+struct StageRun {
+    sim: Simulation,
+    relax: u64,
+    relaxed: u64,
+    mesh_cells: usize,
+    blocks: usize,
+    per_block: u64,
+    mesh: Option<Mesh<Free>>,
+    seconds: f64,
+}
+
+impl StageRun {
+    /// Stage [A] (`sides` = None, periodic sides) or [B] (side walls at the profile `sides`).
+    fn new(system: &System, sides: Option<&[f64]>, plan: Plan, seed: u64) -> Self {
+        let clock = Instant::now();
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+        let l = system.side();
+        let periodic = [sides.is_none(), false];
+        let r = exit_on_input_error(init::positions(
+            system.n,
+            [l, l],
+            periodic,
+            1.0,
+            init::Placement::Random,
+            &mut rng,
+        ));
+        let disks = init::disks_of_one_species(&r, 1.0, system.mean_t(), &mut rng);
+        let sim = exit_on_input_error(Simulation::new(&system.scene(sides), &disks, Free, seed));
+        StageRun {
+            sim,
+            relax: plan.relax,
+            relaxed: 0,
+            mesh_cells: system.mesh,
+            blocks: plan.blocks,
+            per_block: if sides.is_none() {
+                plan.per_block_a
+            } else {
+                plan.per_block_b
+            },
+            mesh: None,
+            seconds: clock.elapsed().as_secs_f64(),
+        }
     }
+}
+
+impl Resumable for StageRun {
+    fn advance(&mut self) -> bool {
+        let clock = Instant::now();
+        let sim = &mut self.sim;
+        if self.relaxed < self.relax {
+            let chunk = self.per_block.min(self.relax - self.relaxed);
+            sim.run_collisions(chunk, &mut ());
+            self.relaxed += chunk;
+        } else {
+            let cells = [self.mesh_cells; 2];
+            let mesh = self
+                .mesh
+                .get_or_insert_with(|| exit_on_input_error(Mesh::new(cells, sim)));
+            if mesh.blocks().len() >= self.blocks {
+                return false;
+            }
+            sim.run_collisions(self.per_block, mesh);
+            mesh.close_block(sim);
+        }
+        self.seconds += clock.elapsed().as_secs_f64();
+        true
+    }
+
+    fn progress(&self) -> String {
+        let blocks = self.mesh.as_ref().map_or(0, |m| m.blocks().len());
+        format!(
+            "{} of {} relaxation collisions, {blocks} of {} blocks",
+            self.relaxed, self.relax, self.blocks
+        )
+    }
+}
+
+/// The whole computation: the systems, their plans, and the stages finished so far ([A] then [B]
+/// for each system in turn). A checkpoint saves it with the current stage's runs.
+#[derive(Serialize, Deserialize)]
+struct Progress {
+    systems: Vec<System>,
+    plans: Vec<Plan>,
+    runs: usize,
+    seed: u64,
+    done: Vec<Stage>,
+}
+
+impl Progress {
+    /// Runs every stage not done yet, starting from the saved runs of the current one if any.
+    fn finish(
+        mut self,
+        session: &Session,
+        mut pending: Option<Vec<StageRun>>,
+    ) -> Result<Self, CheckpointError> {
+        while self.done.len() < 2 * self.systems.len() {
+            let k = self.done.len();
+            let (system, plan, is_b) = (self.systems[k / 2], self.plans[k / 2], k % 2 == 1);
+            let profile = is_b.then(|| temperature_profile(&self.done[k - 1], system.mesh));
+            let seed = self.seed + if is_b { 1000 } else { 0 };
+            let runs = pending.take().unwrap_or_else(|| {
+                (0..self.runs as u64)
+                    .map(|r| StageRun::new(&system, profile.as_deref(), plan, seed + r))
+                    .collect()
+            });
+            let runs = session.run(&self, runs)?;
+            self.done.push(Stage {
+                blocks: runs
+                    .iter()
+                    .flat_map(|r| r.mesh.as_ref().map_or(&[][..], |m| m.blocks()).to_vec())
+                    .collect(),
+                counters: runs
+                    .iter()
+                    .fold(Counters::default(), |a, r| a + r.sim.counters()),
+                seconds: runs.iter().map(|r| r.seconds).sum(),
+            });
+        }
+        Ok(self)
+    }
+}
+
+/// T(z) of stage [A], row by row: the profile its side walls carry in [B].
+fn temperature_profile(a: &Stage, rows: usize) -> Vec<f64> {
+    (0..rows)
+        .map(|k| over(&a.blocks, |b| b.row(k).temperature).0)
+        .collect()
 }
 
 /// What Table 5 reports for one system, and the profiles behind it.
@@ -257,7 +352,7 @@ fn bulk(b: &Block) -> engine::Fields {
 
 // ANCHOR_END: slip
 
-fn run_system(system: System, args: &Args) -> (Outcome, Plan) {
+fn plan_for(system: &System, args: &Args) -> Plan {
     let tau = system.tau();
     let (relax, measure_b) = if args.quick {
         (args.relax.min(5.0), args.measure.min(25.0))
@@ -268,33 +363,31 @@ fn run_system(system: System, args: &Args) -> (Outcome, Plan) {
         .collisions
         .unwrap_or_else(|| system.collisions_in(measure_b * tau));
     let blocks = args.blocks;
-    let plan = Plan {
+    Plan {
         relax: system.collisions_in(relax * tau),
         blocks,
         per_block_a: (b_total / 5).div_ceil(blocks as u64).max(1),
         per_block_b: b_total.div_ceil(blocks as u64).max(1),
-    };
-    let a = stage(&system, None, plan, args.runs, args.seed);
-    let m = system.mesh;
-    let profile: Vec<f64> = (0..m)
-        .map(|k| over(&a.blocks, |b| b.row(k).temperature).0)
-        .collect();
-    let b = stage(&system, Some(&profile), plan, args.runs, args.seed + 1000);
-    let q = over(&b.blocks, |b| bulk(b).heat_flux().y);
-    let p = over(&b.blocks, |b| bulk(b).pressure());
-    let outcome = Outcome {
-        system,
-        v_slip: over(&b.blocks, v_slip),
-        q,
-        p,
-        q_over_8p: over(&b.blocks, |b| {
-            let f = bulk(b);
-            f.heat_flux().y / (8.0 * f.pressure())
-        }),
-        a,
-        b,
-    };
-    (outcome, plan)
+    }
+}
+
+impl Outcome {
+    fn new(system: System, a: Stage, b: Stage) -> Self {
+        let q = over(&b.blocks, |b| bulk(b).heat_flux().y);
+        let p = over(&b.blocks, |b| bulk(b).pressure());
+        Outcome {
+            system,
+            v_slip: over(&b.blocks, v_slip),
+            q,
+            p,
+            q_over_8p: over(&b.blocks, |b| {
+                let f = bulk(b);
+                f.heat_flux().y / (8.0 * f.pressure())
+            }),
+            a,
+            b,
+        }
+    }
 }
 
 fn write_system(o: &Outcome, dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
@@ -485,13 +578,28 @@ fn check(args: &Args) -> Result<(), InputError> {
     Ok(())
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = parse_args();
-    exit_on_input_error(check(&args));
+const PROGRAM: &str = "thermal-slip";
+
+/// Flags that describe the runs, which a resumed computation takes from its checkpoint.
+const FIXED_BY_CHECKPOINT: [&str; 12] = [
+    "n",
+    "density",
+    "t_top",
+    "mesh",
+    "relax",
+    "measure",
+    "collisions",
+    "runs",
+    "blocks",
+    "table5",
+    "seed",
+    "quick",
+];
+
+fn new_progress(args: &Args) -> Progress {
     let density = args.density.unwrap_or(PI / 4.0 * 0.05);
-    let n = args.n;
     let mut systems = vec![exit_on_input_error(System::new(
-        n, density, args.t_top, args.mesh,
+        args.n, density, args.t_top, args.mesh,
     ))];
     if args.table5 {
         let big = if args.quick { 900 } else { 8100 };
@@ -502,9 +610,49 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             args.mesh,
         )));
     }
+    Progress {
+        plans: systems.iter().map(|s| plan_for(s, args)).collect(),
+        systems,
+        runs: args.runs,
+        seed: args.seed,
+        done: Vec::new(),
+    }
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Args = parse_args();
+    exit_on_input_error(check(&args));
+    if args.resume.is_some() {
+        for flag in FIXED_BY_CHECKPOINT {
+            if chapters::given_on_command_line::<Args>(flag) {
+                exit_on_input_error::<(), _>(Err(InputError::Contradiction(format!(
+                    "--{} with --resume: the saved computation fixes it; give only --out and --checkpoint",
+                    flag.replace('_', "-")
+                ))));
+            }
+        }
+    }
+    let session = Session::new(PROGRAM, args.checkpoint.clone(), &args.out);
+    let (progress, pending) = match &args.resume {
+        Some(file) => {
+            let (p, runs): (Progress, Vec<StageRun>) = exit_on_input_error(session.resume(file));
+            (p, Some(runs))
+        }
+        None => (new_progress(&args), None),
+    };
     let clock = Instant::now();
-    let outcomes: Vec<(Outcome, Plan)> = systems.iter().map(|&s| run_system(s, &args)).collect();
+    let progress = exit_on_input_error(progress.finish(&session, pending));
     let wall = clock.elapsed().as_secs_f64();
+    let mut stages = progress.done.into_iter();
+    let outcomes: Vec<(Outcome, Plan)> = progress
+        .systems
+        .iter()
+        .zip(&progress.plans)
+        .map(|(&s, &plan)| {
+            let (a, b) = (stages.next().expect("[A]"), stages.next().expect("[B]"));
+            (Outcome::new(s, a, b), plan)
+        })
+        .collect();
     let mut summary = Summary::default();
     let first = &outcomes[0].0.system;
     summary.input("n", first.n);
