@@ -41,8 +41,8 @@ struct Args {
     /// Mean area density ρ_A = πNσ²/(4L²).
     #[arg(long, default_value_t = 0.25)]
     density: f64,
-    /// Rayleigh numbers of the runs (eq 95), comma separated [default: 1200 and 810, the convective
-    /// and the marginal case of Fig. 12].
+    /// Rayleigh numbers of the runs (eq 95), comma separated [default: 1700 and 1250, a convective
+    /// and a marginal case for Fig. 12].
     #[arg(long, value_delimiter = ',')]
     ra: Vec<f64>,
     /// Froude number Fr = gL/ΔT (eq 94).
@@ -379,8 +379,8 @@ fn figure12(runs: &[Run], args: &Args) -> Result<(), Box<dyn std::error::Error>>
         charts: vec![
             Chart {
                 title: format!(
-                    "Circulation, cycles of {} collisions (N = {}, ρ_A = {}, Fr = {})",
-                    args.cycle, runs[0].state.n, runs[0].state.density, runs[0].state.fr
+                    "C per cycle of {} collisions, N = {}, Fr = {}",
+                    args.cycle, runs[0].state.n, runs[0].state.fr
                 ),
                 x_label: "cycle".into(),
                 y_label: "C (σ √(k_BT_b/m))".into(),
@@ -485,14 +485,16 @@ fn inputs(s: &mut Summary, args: &Args, state: &State) {
 }
 
 fn costs(s: &mut Summary, runs: &[Run]) {
-    let collisions: u64 = runs.iter().map(Run::collisions).sum();
+    let total: u64 = runs.iter().map(|r| r.sim.counters().collisions).sum();
+    let measured: u64 = runs.iter().map(Run::collisions).sum();
     let seconds: f64 = runs.iter().map(|r| r.seconds).sum();
-    s.run("collisions", collisions);
+    s.run("collisions", total);
+    s.run("measured_collisions", measured);
     s.run("cpu_seconds", seconds);
-    s.run("collisions_per_second", collisions as f64 / seconds);
+    s.run("collisions_per_second", total as f64 / seconds);
     s.run(
         "note",
-        "collisions count the measured cycles; seconds include relaxation; one core per run",
+        "collisions, seconds and rates include relaxation; measured_collisions are the cycles (and fields); one core per run",
     );
 }
 
@@ -732,13 +734,15 @@ fn onset(
     Ok(())
 }
 
-/// The Ra values of the Fig. 12 runs: the notes' convective and marginal cases, or with `--quick`
-/// (N = 400, which cannot reach them) two below that system's largest Ra.
+/// The Ra values of the Fig. 12 runs: a convective and a marginal case. The notes' pair is 1200 and
+/// 810 on their Ra scale; on ours (J from Enskog and Henderson) the onset sweep puts Ra_c at about
+/// 1230, so the pair is 1700 (three initial conditions out of three keep their sign) and 1250 (one of
+/// three). With `--quick` (N = 400, which cannot reach them), two below that system's largest Ra.
 fn default_ras(args: &Args) -> Vec<f64> {
     if args.quick {
         vec![550.0, 350.0]
     } else {
-        vec![1200.0, 810.0]
+        vec![1700.0, 1250.0]
     }
 }
 
