@@ -51,6 +51,9 @@ struct Args {
     /// Sweep Ra at this Fr for the onset of convection (eq 96) instead of the Fig. 12 runs.
     #[arg(long)]
     onset: bool,
+    /// Classify the (Ra, Fr) plane (Ra 300 … 2400, Fr 0.5 … 1.7, two initial conditions each).
+    #[arg(long, conflicts_with = "onset")]
+    map: bool,
     /// Collisions of relaxation per run [default: 10 000 000; 500 000 with --quick].
     #[arg(long)]
     relax: Option<u64>,
@@ -746,16 +749,95 @@ fn default_ras(args: &Args) -> Vec<f64> {
     }
 }
 
-/// Relaxation and measured collisions per run.
-fn plan(args: &Args, measured: u64) -> (u64, u64) {
-    let relax = args
-        .relax
-        .unwrap_or(if args.quick { 500_000 } else { 10_000_000 });
-    let collisions = args
-        .collisions
-        .unwrap_or(if args.quick { 1_000_000 } else { measured });
-    (relax, collisions)
+/// The (Ra, Fr) plane: each state convective (every initial condition kept the sign of C), marginal
+/// (some did) or not (none did), with the line beyond which T_t would fall below 0.05 T_b.
+fn map(
+    c: &Context,
+    runs: &[Run],
+    args: &Args,
+    wall: f64,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let rows: Vec<Vec<f64>> = c
+        .states()
+        .iter()
+        .map(|s| {
+            let rs: Vec<&Run> = runs
+                .iter()
+                .filter(|r| r.state.ra == s.ra && r.state.fr == s.fr)
+                .collect();
+            let kept = rs.iter().filter(|r| r.convective()).count();
+            let c2 = rs.iter().map(|r| r.c2()).sum::<f64>() / rs.len() as f64;
+            vec![s.ra, s.fr, kept as f64, rs.len() as f64, c2]
+        })
+        .collect();
+    write_csv(
+        &args.out,
+        "map.csv",
+        &["Ra", "Fr", "convective_runs", "runs", "C2"],
+        &rows,
+    )?;
+    let class = |r: &Vec<f64>| {
+        if r[2] == r[3] {
+            0
+        } else if r[2] > 0.0 {
+            1
+        } else {
+            2
+        }
+    };
+    let pick = |k: usize| {
+        rows.iter()
+            .filter(|r| class(r) == k)
+            .map(|r| (r[0], r[1]))
+            .collect()
+    };
+    let fr_max = c.frs.iter().copied().fold(0.0, f64::max);
+    let fr_min = c.frs.iter().copied().fold(f64::INFINITY, f64::min);
+    // Ra reachable with T_t ≥ 0.05 T_b: Ra < N Fr J (0.95/0.525)²
+    let reach =
+        |fr: f64| c.base.n as f64 * fr * j_factor(c.base.density) * (0.95f64 / 0.525).powi(2);
+    Chart {
+        title: format!(
+            "Convection in the (Ra, Fr) plane, N = {}, ρ_A = {}",
+            c.base.n, c.base.density
+        ),
+        x_label: "Ra (eq 95)".into(),
+        y_label: "Fr (eq 94)".into(),
+        series: vec![
+            Series::data("convective (C kept its sign in every run)", pick(0), None),
+            Series::data("marginal (in some runs)", pick(1), None),
+            Series::data("not convective", pick(2), None),
+            Series::line(
+                "reach of the box (T_t = 0.05 T_b)",
+                vec![(reach(fr_min), fr_min), (reach(fr_max), fr_max)],
+            ),
+        ],
+    }
+    .write(&args.out, "map")?;
+    let mut summary = Summary::default();
+    inputs(&mut summary, args, &c.base);
+    summary.input("ra", c.ras.clone());
+    summary.input("fr", c.frs.clone());
+    summary.input("runs_per_point", c.runs_per_ra);
+    costs(&mut summary, runs);
+    summary.run("wall_seconds", wall);
+    let path = summary.write(&args.out)?;
+    println!(
+        "convection map, N = {}, ρ_A = {}: {} states in {wall:.0} s",
+        c.base.n,
+        c.base.density,
+        rows.len()
+    );
+    for r in &rows {
+        println!(
+            "  Ra = {:5.0}, Fr = {:.1}: ⟨C²⟩ = {:7.1}, convective in {}/{}",
+            r[0], r[1], r[4], r[2], r[3]
+        );
+    }
+    println!("wrote {} and map.csv, map.png", path.display());
+    Ok(())
 }
+
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Args = parse_args();
@@ -801,7 +883,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             (context, runs)
         }
     };
-    if !args.onset && args.resume.is_none() {
+    if !args.onset && !args.map && args.resume.is_none() {
         let b = context.base;
         println!(
             "convection, N = {}, ρ_A = {}, Fr = {}: J = {:.4}, relaxation τ = {:.0}",
@@ -815,11 +897,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let clock = Instant::now();
     let runs = exit_on_input_error(session.run(&context, runs));
     let wall = clock.elapsed().as_secs_f64();
-    if context.onset {
-        onset(&context, &runs, &args, wall)
-    } else {
-        figure12(&runs, &args)
+    match context.mode {
+        Mode::Onset => onset(&context, &runs, &args, wall),
+        Mode::Map => map(&context, &runs, &args, wall),
+        Mode::Fig12 => figure12(&runs, &args),
     }
+}
+
+/// Which study a set of runs belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+enum Mode {
+    /// The Fig. 12 runs.
+    Fig12,
+    /// Ra sweep at one Fr (eq 96).
+    Onset,
+    /// The (Ra, Fr) plane, each point classified.
+    Map,
 }
 
 /// What a set of runs is: saved with them in a checkpoint.
@@ -828,46 +921,89 @@ struct Context {
     base: State,
     plan: Plan,
     ras: Vec<f64>,
+    frs: Vec<f64>,
     runs_per_ra: usize,
-    onset: bool,
+    mode: Mode,
 }
 
 impl Context {
-    /// The runs, each Ra with its initial conditions (seeds `seed`, `seed` + 1, …).
-    fn runs(&self, seed: u64) -> Vec<Run> {
-        self.ras
+    /// The states the runs visit: every (Ra, Fr) pair that the box can hold (ΔT < 0.95 T_b).
+    fn states(&self) -> Vec<State> {
+        self.frs
             .iter()
-            .flat_map(|&ra| {
-                (0..self.runs_per_ra as u64)
-                    .map(move |k| Run::new(State { ra, ..self.base }, self.plan, seed + k))
+            .flat_map(|&fr| {
+                self.ras.iter().map(move |&ra| State {
+                    ra,
+                    fr,
+                    ..self.base
+                })
+            })
+            .filter(|s| s.check().is_ok())
+            .collect()
+    }
+    /// The runs, each state with its initial conditions (seeds `seed`, `seed` + 1, …).
+    fn runs(&self, seed: u64) -> Vec<Run> {
+        self.states()
+            .into_iter()
+            .flat_map(|s| {
+                (0..self.runs_per_ra as u64).map(move |k| Run::new(s, self.plan, seed + k))
             })
             .collect()
     }
 }
 
 fn new_context(args: &Args, base: State) -> Context {
-    let (ras, runs_per_ra, measured) = if args.onset {
-        (onset_ras(args), args.runs, 10_000_000)
-    } else if args.ra.is_empty() {
-        (default_ras(args), 1, 51_200_000)
+    let mode = if args.map {
+        Mode::Map
+    } else if args.onset {
+        Mode::Onset
     } else {
-        (args.ra.clone(), 1, 51_200_000)
+        Mode::Fig12
     };
-    for &ra in &ras {
-        exit_on_input_error(State { ra, ..base }.check());
+    let (ras, frs, runs_per_ra, relax, measured) = match mode {
+        Mode::Onset => (
+            onset_ras(args),
+            vec![base.fr],
+            args.runs,
+            10_000_000,
+            10_000_000,
+        ),
+        // the plane of §5.1: Ra 300 … 2400 and Fr 0.5 … 1.7, shorter runs
+        Mode::Map if args.quick => (vec![150.0, 450.0], vec![0.7, 1.3], 2, 500_000, 1_000_000),
+        Mode::Map => (
+            (1..=8).map(|k| 300.0 * k as f64).collect(),
+            vec![0.5, 0.8, 1.1, 1.4, 1.7],
+            2,
+            5_000_000,
+            5_000_000,
+        ),
+        Mode::Fig12 if args.ra.is_empty() => {
+            (default_ras(args), vec![base.fr], 1, 10_000_000, 51_200_000)
+        }
+        Mode::Fig12 => (args.ra.clone(), vec![base.fr], 1, 10_000_000, 51_200_000),
+    };
+    if mode != Mode::Map {
+        for &ra in &ras {
+            exit_on_input_error(State { ra, ..base }.check());
+        }
     }
-    let (relax, collisions) = plan(args, measured);
+    let quick = if args.quick {
+        (500_000, 1_000_000)
+    } else {
+        (relax, measured)
+    };
     Context {
         base,
         plan: Plan {
-            relax,
-            collisions,
+            relax: args.relax.unwrap_or(quick.0),
+            collisions: args.collisions.unwrap_or(quick.1),
             cycle: args.cycle,
-            mesh: !args.onset,
+            mesh: mode == Mode::Fig12,
         },
         ras,
+        frs,
         runs_per_ra,
-        onset: args.onset,
+        mode,
     }
 }
 
