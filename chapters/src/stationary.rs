@@ -1,5 +1,6 @@
-//! What the studies of stationary non-equilibrium states share (conduction, thermal slip): how long to
-//! run them, from the physics, and the measured phase on the observation mesh.
+//! What the studies of stationary non-equilibrium states share (conduction, thermal slip,
+//! convection): how long to run them, from the physics, and the measured phase on the observation
+//! mesh, a block at a time.
 //!
 //! Run lengths are set in units of the slowest thermal relaxation time of the box,
 //! τ = L²/(π²κ) with κ = k/(n c_p) (Enskog's k, eq 67): the e-folding time of the gravest
@@ -7,9 +8,8 @@
 //! the book measures it.
 
 use engine::mesh::{Block, Mesh};
-use engine::{Counters, EventQueue, Flight, InputError, Simulation, theory};
+use engine::{EventQueue, Flight, InputError, Simulation, theory};
 use std::f64::consts::PI;
-use std::time::Instant;
 
 /// The slowest thermal relaxation time τ = L²/(π²κ) of a gas at area density `rho` and temperature
 /// `t` between walls `l` apart (σ = m = k_B = 1).
@@ -25,35 +25,26 @@ pub fn collisions_in(n: usize, rho: f64, t: f64, time: f64) -> u64 {
     (0.5 * n as f64 * nu * time).ceil() as u64
 }
 
-/// The measured phase: its blocks, what it executed and how long it took.
-pub struct Measured {
-    /// The closed blocks of the mesh.
-    pub blocks: Vec<Block>,
-    /// Events executed while measuring.
-    pub counters: Counters,
-    /// Wall-clock seconds of the measurement.
-    pub seconds: f64,
-}
-
-/// Measures `blocks` blocks of `per_block` collisions each on an `m[0] × m[1]` mesh.
-pub fn measure<F: Flight, Q: EventQueue>(
+/// One step of a measurement on the observation mesh: the mesh is laid over the box at the first
+/// step (bringing the disks to the present), then each step runs and closes one block of
+/// `per_block` collisions. False, doing nothing, once `blocks` blocks are closed.
+pub fn measure_block<F: Flight, Q: EventQueue>(
     sim: &mut Simulation<F, Q>,
-    m: [usize; 2],
+    mesh: &mut Option<Mesh<F>>,
+    cells: [usize; 2],
     blocks: usize,
     per_block: u64,
-) -> Result<Measured, InputError> {
-    let clock = Instant::now();
-    let c0 = sim.counters();
-    let mut mesh = Mesh::new(m, sim)?;
-    for _ in 0..blocks {
-        sim.run_collisions(per_block, &mut mesh);
-        mesh.close_block(sim);
+) -> Result<bool, InputError> {
+    if mesh.is_none() {
+        *mesh = Some(Mesh::new(cells, sim)?);
     }
-    Ok(Measured {
-        blocks: mesh.blocks().to_vec(),
-        counters: sim.counters() - c0,
-        seconds: clock.elapsed().as_secs_f64(),
-    })
+    let m = mesh.as_mut().expect("laid above");
+    if m.blocks().len() >= blocks {
+        return Ok(false);
+    }
+    sim.run_collisions(per_block, m);
+    m.close_block(sim);
+    Ok(true)
 }
 
 /// Mean and standard error of `f` over the blocks (NaN for the error of a single block).

@@ -20,7 +20,7 @@ use chapters::checkpoint::{Resumable, Session};
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::stationary::{collisions_in, over, thermal_relaxation_time};
+use chapters::stationary::{collisions_in, measure_block, over, thermal_relaxation_time};
 use chapters::{exit_on_input_error, parse_args};
 use clap::{Parser, ValueEnum};
 use engine::hydrostatics::{Column, Profiles};
@@ -259,14 +259,10 @@ impl<F: Flight> Progress<F> {
             self.relaxation.push((sim.time() / self.tau, e));
         } else {
             let cells = [self.mesh_cells; 2];
-            let mesh = self
-                .mesh
-                .get_or_insert_with(|| exit_on_input_error(Mesh::new(cells, sim)));
-            if mesh.blocks().len() >= self.plan.blocks {
+            let (blocks, per_block) = (self.plan.blocks, self.plan.per_block);
+            if !exit_on_input_error(measure_block(sim, &mut self.mesh, cells, blocks, per_block)) {
                 return false;
             }
-            sim.run_collisions(self.plan.per_block, mesh);
-            mesh.close_block(sim);
         }
         self.seconds += clock.elapsed().as_secs_f64();
         true

@@ -17,7 +17,7 @@ use chapters::checkpoint::{Resumable, Session};
 use chapters::fields::{FieldMap, cell_means};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::stationary::thermal_relaxation_time;
+use chapters::stationary::{measure_block, thermal_relaxation_time};
 use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::mesh::{Block, Mesh};
@@ -296,18 +296,15 @@ impl Resumable for Run {
                 k += 1;
             }
             self.cycles.push((sim.time(), sum / k as f64));
-        } else if plan.mesh
-            && self
-                .mesh
-                .as_ref()
-                .is_none_or(|m| m.blocks().len() < FIELD_BLOCKS)
+        } else if !plan.mesh
+            || !exit_on_input_error(measure_block(
+                sim,
+                &mut self.mesh,
+                [16, 16],
+                FIELD_BLOCKS,
+                plan.collisions / 20,
+            ))
         {
-            let mesh = self
-                .mesh
-                .get_or_insert_with(|| exit_on_input_error(Mesh::new([16, 16], sim)));
-            sim.run_collisions(plan.collisions / 20, mesh);
-            mesh.close_block(sim);
-        } else {
             return false;
         }
         self.seconds += clock.elapsed().as_secs_f64();
@@ -837,7 +834,6 @@ fn map(
     println!("wrote {} and map.csv, map.png", path.display());
     Ok(())
 }
-
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Args = parse_args();

@@ -18,7 +18,7 @@ use chapters::checkpoint::{CheckpointError, Resumable, Session};
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::stationary::{collisions_in, over, thermal_relaxation_time};
+use chapters::stationary::{collisions_in, measure_block, over, thermal_relaxation_time};
 use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::mesh::{Block, Mesh};
@@ -248,14 +248,15 @@ impl Resumable for StageRun {
             self.relaxed += chunk;
         } else {
             let cells = [self.mesh_cells; 2];
-            let mesh = self
-                .mesh
-                .get_or_insert_with(|| exit_on_input_error(Mesh::new(cells, sim)));
-            if mesh.blocks().len() >= self.blocks {
+            if !exit_on_input_error(measure_block(
+                sim,
+                &mut self.mesh,
+                cells,
+                self.blocks,
+                self.per_block,
+            )) {
                 return false;
             }
-            sim.run_collisions(self.per_block, mesh);
-            mesh.close_block(sim);
         }
         self.seconds += clock.elapsed().as_secs_f64();
         true
