@@ -116,6 +116,28 @@ pub fn load<T: DeserializeOwned>(path: &Path, program: &str) -> Result<T, Checkp
     Ok(state)
 }
 
+/// With `--resume`, the flags that describe the run (`fixed`, by clap id) come from the checkpoint:
+/// giving one on the command line is a contradiction, named with what may be given (`allowed`).
+pub fn refuse_fixed_flags<A: clap::CommandFactory>(
+    resume: bool,
+    fixed: &[&str],
+    allowed: &str,
+) -> Result<(), engine::InputError> {
+    if !resume {
+        return Ok(());
+    }
+    match fixed
+        .iter()
+        .find(|flag| crate::given_on_command_line::<A>(flag))
+    {
+        Some(flag) => Err(engine::InputError::Contradiction(format!(
+            "--{} with --resume: the saved run fixes it; give only {allowed}",
+            flag.replace('_', "-")
+        ))),
+        None => Ok(()),
+    }
+}
+
 /// A run that advances in steps (a block, a sample of a relaxation curve) and can be saved between
 /// any two of them.
 pub trait Resumable: Serialize + DeserializeOwned + Send {

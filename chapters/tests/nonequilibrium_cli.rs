@@ -138,23 +138,7 @@ fn convection_measures_the_circulation_and_finds_an_onset() {
         &["--onset", "--checkpoint", ckpt.to_str().unwrap()],
         &onset.path().join("first"),
     );
-    let out = common::run(
-        bin,
-        &[
-            "--resume",
-            ckpt.to_str().unwrap(),
-            "--out",
-            again.to_str().unwrap(),
-        ],
-    );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let resumed: Value =
-        serde_json::from_str(&std::fs::read_to_string(again.join("summary.json")).unwrap())
-            .unwrap();
+    let resumed = common::resume(bin, &ckpt, &again);
     assert_eq!(first["results"], resumed["results"]);
     assert_refused(
         bin,
@@ -252,23 +236,7 @@ fn an_interrupted_thermal_slip_computation_resumes_bit_for_bit() {
         String::from_utf8_lossy(&out.stderr)
     );
     let again = dir.path().join("again");
-    let out = common::run(
-        bin,
-        &[
-            "--resume",
-            ckpt.to_str().unwrap(),
-            "--out",
-            again.to_str().unwrap(),
-        ],
-    );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let resumed: Value =
-        serde_json::from_str(&std::fs::read_to_string(again.join("summary.json")).unwrap())
-            .unwrap();
+    let resumed = common::resume(bin, &ckpt, &again);
     assert_eq!(whole["results"], resumed["results"]);
     assert_eq!(
         std::fs::read(dir.path().join("whole").join("profile.csv")).unwrap(),

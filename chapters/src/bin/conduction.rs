@@ -16,7 +16,7 @@
 //! derives it and resolves the notes' footnote); the relaxation curve measures it. `--sweep` runs the
 //! studies of Figs 9–11 (ratio against C_t*, ρ̄_A and N).
 
-use chapters::checkpoint::{Resumable, Session};
+use chapters::checkpoint::{self, Resumable, Session};
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
@@ -665,16 +665,11 @@ fn check(args: &Args, state: &State) -> Result<(), InputError> {
             "checkpoint/resume: a --sweep runs many states; checkpoint single states".into(),
         ));
     }
-    if args.resume.is_some() {
-        for flag in FIXED_BY_CHECKPOINT {
-            if chapters::given_on_command_line::<Args>(flag) {
-                return Err(InputError::Contradiction(format!(
-                    "--{} with --resume: the saved run fixes it; give only --collisions, --out and --checkpoint",
-                    flag.replace('_', "-")
-                )));
-            }
-        }
-    }
+    checkpoint::refuse_fixed_flags::<Args>(
+        args.resume.is_some(),
+        &FIXED_BY_CHECKPOINT,
+        "--collisions, --out and --checkpoint",
+    )?;
     state.check()?;
     if !(4..=200).contains(&args.mesh) {
         return Err(InputError::range(

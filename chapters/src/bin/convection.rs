@@ -13,7 +13,7 @@
 //! the roll); `--onset` sweeps Ra at fixed Fr with three initial conditions per point, classifies each
 //! run by the notes' sign-change rule and fits C² against Ra for Ra_c (eq 96).
 
-use chapters::checkpoint::{Resumable, Session};
+use chapters::checkpoint::{self, Resumable, Session};
 use chapters::fields::{FieldMap, cell_means};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
@@ -861,15 +861,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             format!("≥ 4 cycles = {}", 4 * args.cycle),
         )));
     }
-    if args.resume.is_some() {
-        for flag in FIXED_BY_CHECKPOINT {
-            if chapters::given_on_command_line::<Args>(flag) {
-                exit_on_input_error::<(), _>(Err(InputError::Contradiction(format!(
-                    "--{flag} with --resume: the saved runs fix it; give only --out and --checkpoint"
-                ))));
-            }
-        }
-    }
+    exit_on_input_error(checkpoint::refuse_fixed_flags::<Args>(
+        args.resume.is_some(),
+        &FIXED_BY_CHECKPOINT,
+        "--out and --checkpoint",
+    ));
     let session = Session::new(PROGRAM, args.checkpoint.clone(), &args.out);
     let (context, runs) = match &args.resume {
         Some(file) => exit_on_input_error(session.resume::<Context, Run>(file)),

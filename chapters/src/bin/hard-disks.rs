@@ -10,9 +10,9 @@
 //! `--sweep` measures the equation of state over ρ_A = 0.05 … 0.70 in parallel.
 
 use chapters::checkpoint;
+use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::{exit_on_input_error, given_on_command_line};
 use clap::Parser;
 use engine::stats::mean_stderr;
 use engine::{
@@ -682,16 +682,11 @@ fn check_checkpointing(args: &Args) -> Result<(), InputError> {
             "checkpoint/resume: a --sweep runs many states at once; checkpoint single runs".into(),
         ));
     }
-    if args.resume.is_some() {
-        for flag in FIXED_BY_CHECKPOINT {
-            if given_on_command_line::<Args>(flag) {
-                return Err(InputError::Contradiction(format!(
-                    "--{flag} with --resume: the saved run fixes it; give only --collisions (the new total), --out and --checkpoint"
-                )));
-            }
-        }
-    }
-    Ok(())
+    checkpoint::refuse_fixed_flags::<Args>(
+        args.resume.is_some(),
+        &FIXED_BY_CHECKPOINT,
+        "--collisions (the new total), --out and --checkpoint",
+    )
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

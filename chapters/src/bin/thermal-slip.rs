@@ -14,7 +14,7 @@
 //! v_z = −q/(8p) (eq 58). Both stages run several independent initial conditions in parallel;
 //! error bars are from blocks. `--table5` runs both systems of Table 5.
 
-use chapters::checkpoint::{CheckpointError, Resumable, Session};
+use chapters::checkpoint::{self, CheckpointError, Resumable, Session};
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
@@ -623,16 +623,11 @@ fn new_progress(args: &Args) -> Progress {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Args = parse_args();
     exit_on_input_error(check(&args));
-    if args.resume.is_some() {
-        for flag in FIXED_BY_CHECKPOINT {
-            if chapters::given_on_command_line::<Args>(flag) {
-                exit_on_input_error::<(), _>(Err(InputError::Contradiction(format!(
-                    "--{} with --resume: the saved computation fixes it; give only --out and --checkpoint",
-                    flag.replace('_', "-")
-                ))));
-            }
-        }
-    }
+    exit_on_input_error(checkpoint::refuse_fixed_flags::<Args>(
+        args.resume.is_some(),
+        &FIXED_BY_CHECKPOINT,
+        "--out and --checkpoint",
+    ));
     let session = Session::new(PROGRAM, args.checkpoint.clone(), &args.out);
     let (progress, pending) = match &args.resume {
         Some(file) => {

@@ -38,3 +38,18 @@ pub fn assert_refused(bin: &str, args: &[&str], flag: &str) {
     assert!(err.contains(flag), "{err} should name {flag}");
     assert!(!out_dir.exists(), "nothing written for {args:?}");
 }
+
+/// Runs `bin --resume ckpt --out out` and returns the summary it wrote.
+pub fn resume(bin: &str, ckpt: &Path, out: &Path) -> serde_json::Value {
+    let o = run(
+        bin,
+        &[
+            "--resume",
+            ckpt.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
+}
