@@ -26,7 +26,7 @@ use engine::{Gravity, InputError, Scene, Simulation, Vec2, Wall, Walls, init, th
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
@@ -54,6 +54,10 @@ struct Args {
     /// Classify the (Ra, Fr) plane (Ra 300 … 2400, Fr 0.5 … 1.7, two initial conditions each).
     #[arg(long, conflicts_with = "onset")]
     map: bool,
+    /// Merge the output folders of single runs into the (Ra, Fr) map instead of running
+    /// (comma separated; the workflow in workflows/convection-map does this).
+    #[arg(long, value_delimiter = ',', num_args = 1..)]
+    merge: Vec<PathBuf>,
     /// Collisions of relaxation per run [default: 10 000 000; 500 000 with --quick].
     #[arg(long)]
     relax: Option<u64>,
@@ -450,6 +454,15 @@ fn figure12(runs: &[Run], args: &Args) -> Result<(), Box<dyn std::error::Error>>
             &format!("c2_ra{}", r.state.ra),
             headline(r.c2(), None, None, "⟨C²⟩ over the cycles"),
         );
+        summary.result(
+            &format!("kept_sign_ra{}", r.state.ra),
+            headline(
+                f64::from(u8::from(r.convective())),
+                None,
+                None,
+                "1 if C kept its sign over every cycle (convective by §5.2's rule), else 0",
+            ),
+        );
     }
     let path = summary.write(dir)?;
     for r in runs {
@@ -767,50 +780,7 @@ fn map(
             vec![s.ra, s.fr, kept as f64, rs.len() as f64, c2]
         })
         .collect();
-    write_csv(
-        &args.out,
-        "map.csv",
-        &["Ra", "Fr", "convective_runs", "runs", "C2"],
-        &rows,
-    )?;
-    let class = |r: &Vec<f64>| {
-        if r[2] == r[3] {
-            0
-        } else if r[2] > 0.0 {
-            1
-        } else {
-            2
-        }
-    };
-    let pick = |k: usize| {
-        rows.iter()
-            .filter(|r| class(r) == k)
-            .map(|r| (r[0], r[1]))
-            .collect()
-    };
-    let fr_max = c.frs.iter().copied().fold(0.0, f64::max);
-    let fr_min = c.frs.iter().copied().fold(f64::INFINITY, f64::min);
-    // Ra reachable with T_t ≥ 0.05 T_b: Ra < N Fr J (0.95/0.525)²
-    let reach =
-        |fr: f64| c.base.n as f64 * fr * j_factor(c.base.density) * (0.95f64 / 0.525).powi(2);
-    Chart {
-        title: format!(
-            "Convection in the (Ra, Fr) plane, N = {}, ρ_A = {}",
-            c.base.n, c.base.density
-        ),
-        x_label: "Ra (eq 95)".into(),
-        y_label: "Fr (eq 94)".into(),
-        series: vec![
-            Series::data("convective (C kept its sign in every run)", pick(0), None),
-            Series::data("marginal (in some runs)", pick(1), None),
-            Series::data("not convective", pick(2), None),
-            Series::line(
-                "reach of the box (T_t = 0.05 T_b)",
-                vec![(reach(fr_min), fr_min), (reach(fr_max), fr_max)],
-            ),
-        ],
-    }
-    .write(&args.out, "map")?;
+    write_map(&c.base, &rows, &args.out)?;
     let mut summary = Summary::default();
     inputs(&mut summary, args, &c.base);
     summary.input("ra", c.ras.clone());
@@ -835,8 +805,143 @@ fn map(
     Ok(())
 }
 
+/// Writes `map.csv` and `map.png` from rows (Ra, Fr, runs that kept the sign of C, runs, ⟨C²⟩).
+fn write_map(
+    base: &State,
+    rows: &[Vec<f64>],
+    dir: &Path,
+) -> Result<(), Box<dyn std::error::Error>> {
+    write_csv(
+        dir,
+        "map.csv",
+        &["Ra", "Fr", "convective_runs", "runs", "C2"],
+        rows,
+    )?;
+    let class = |r: &Vec<f64>| {
+        if r[2] == r[3] {
+            0
+        } else if r[2] > 0.0 {
+            1
+        } else {
+            2
+        }
+    };
+    let pick = |k: usize| {
+        rows.iter()
+            .filter(|r| class(r) == k)
+            .map(|r| (r[0], r[1]))
+            .collect()
+    };
+    let fr_max = rows.iter().map(|r| r[1]).fold(0.0, f64::max);
+    let fr_min = rows.iter().map(|r| r[1]).fold(f64::INFINITY, f64::min);
+    // Ra reachable with T_t ≥ 0.05 T_b: Ra < N Fr J (0.95/0.525)²
+    let reach = |fr: f64| base.n as f64 * fr * j_factor(base.density) * (0.95f64 / 0.525).powi(2);
+    Chart {
+        title: format!(
+            "Convection in the (Ra, Fr) plane, N = {}, ρ_A = {}",
+            base.n, base.density
+        ),
+        x_label: "Ra (eq 95)".into(),
+        y_label: "Fr (eq 94)".into(),
+        series: vec![
+            Series::data("convective (C kept its sign in every run)", pick(0), None),
+            Series::data("marginal (in some runs)", pick(1), None),
+            Series::data("not convective", pick(2), None),
+            Series::line(
+                "reach of the box (T_t = 0.05 T_b)",
+                vec![(reach(fr_min), fr_min), (reach(fr_max), fr_max)],
+            ),
+        ],
+    }
+    .write(dir, "map")
+}
+
+/// `--merge`: the (Ra, Fr) map from the output folders of single runs (`--ra X --fr Y --seed S`),
+/// as a workflow on many machines produces them (workflows/convection-map).
+fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+    let mut points: Vec<(f64, f64, bool, f64)> = Vec::new();
+    let mut base: Option<State> = None;
+    for dir in dirs {
+        let text = std::fs::read_to_string(dir.join("summary.json")).map_err(|e| {
+            InputError::range(
+                "merge",
+                dir.display(),
+                format!("a run's output folder ({e})"),
+            )
+        });
+        let s: serde_json::Value = serde_json::from_str(&exit_on_input_error(text))?;
+        let num = |v: &serde_json::Value, what: &str| {
+            exit_on_input_error(v.as_f64().ok_or_else(|| {
+                InputError::range(
+                    "merge",
+                    dir.display(),
+                    format!("a convection summary with {what}"),
+                )
+            }))
+        };
+        let inputs = &s["inputs"];
+        let state = State {
+            n: num(&inputs["n"], "inputs.n") as usize,
+            density: num(&inputs["density"], "inputs.density"),
+            fr: num(&inputs["fr"], "inputs.fr"),
+            ra: 0.0,
+        };
+        if base.is_some_and(|b| b.n != state.n || b.density != state.density) {
+            exit_on_input_error::<(), _>(Err(InputError::Contradiction(format!(
+                "merge: {} has another N or ρ_A than the first folder",
+                dir.display()
+            ))));
+        }
+        base.get_or_insert(state);
+        for ra in inputs["ra"].as_array().cloned().unwrap_or_default() {
+            let ra = num(&ra, "inputs.ra");
+            let kept = num(
+                &s["results"][format!("kept_sign_ra{ra}")]["value"],
+                "kept_sign",
+            ) > 0.5;
+            let c2 = num(&s["results"][format!("c2_ra{ra}")]["value"], "c2");
+            points.push((ra, state.fr, kept, c2));
+        }
+    }
+    let base = exit_on_input_error(
+        base.ok_or_else(|| InputError::range("merge", 0, "at least one folder")),
+    );
+    let mut keys: Vec<(f64, f64)> = points.iter().map(|p| (p.0, p.1)).collect();
+    keys.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)));
+    keys.dedup();
+    let rows: Vec<Vec<f64>> = keys
+        .iter()
+        .map(|&(ra, fr)| {
+            let ps: Vec<_> = points.iter().filter(|p| p.0 == ra && p.1 == fr).collect();
+            let kept = ps.iter().filter(|p| p.2).count();
+            let c2 = ps.iter().map(|p| p.3).sum::<f64>() / ps.len() as f64;
+            vec![ra, fr, kept as f64, ps.len() as f64, c2]
+        })
+        .collect();
+    write_map(&base, &rows, &args.out)?;
+    let mut summary = Summary::default();
+    summary.input("merged_runs", dirs.len());
+    summary.input("n", base.n);
+    summary.input("density", base.density);
+    summary.run(
+        "note",
+        "merged from single runs; their costs are in their own summaries",
+    );
+    let path = summary.write(&args.out)?;
+    println!(
+        "merged {} runs into {} states; wrote {} and map.csv, map.png",
+        dirs.len(),
+        rows.len(),
+        path.display()
+    );
+    Ok(())
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Args = parse_args();
+    if !args.merge.is_empty() {
+        return merge(&args.merge, &args);
+    }
     let base = State {
         n: if args.quick { args.n.min(400) } else { args.n },
         density: args.density,
