@@ -145,6 +145,7 @@ fn convection_measures_the_circulation_and_finds_an_onset() {
         &["--resume", ckpt.to_str().unwrap(), "--fr", "2"],
         "--fr",
     );
+    assert_refused(bin, &["--merge", "/no/such/run"], "merge");
     assert_refused(bin, &["--ra", "5000"], "ra");
     assert_refused(bin, &["--fr", "0"], "fr");
     assert_refused(bin, &["--cycle", "10"], "cycle");
