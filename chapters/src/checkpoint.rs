@@ -116,6 +116,20 @@ pub fn load<T: DeserializeOwned>(path: &Path, program: &str) -> Result<T, Checkp
     Ok(state)
 }
 
+/// The `--checkpoint` and `--resume` flags (DESIGN.md), flattened into each binary's arguments.
+#[derive(clap::Args, Clone, Debug, Default)]
+pub struct Flags {
+    /// Save the full state to this file when the run ends, or at its next step on Ctrl-C, to
+    /// continue it with --resume.
+    #[arg(long)]
+    pub checkpoint: Option<PathBuf>,
+    /// Continue the run saved in this file: to --collisions in total where the binary extends runs
+    /// (hard-disks, conduction), else to its planned end. The result is bit for bit that of an
+    /// uninterrupted run.
+    #[arg(long)]
+    pub resume: Option<PathBuf>,
+}
+
 /// With `--resume`, the flags that describe the run (`fixed`, by clap id) come from the checkpoint:
 /// giving one on the command line is a contradiction, named with what may be given (`allowed`).
 pub fn refuse_fixed_flags<A: clap::CommandFactory>(

@@ -18,3 +18,40 @@ pub fn mean_stderr(values: &[f64]) -> (f64, Option<f64>) {
     let var = values.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
     (mean, Some((var / n).sqrt()))
 }
+
+/// A straight line y = intercept + slope·x fitted by weighted least squares, and its χ².
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Line {
+    /// Slope (0 when every x is the same).
+    pub slope: f64,
+    /// Value at x = 0.
+    pub intercept: f64,
+    /// Σ w (y − line)².
+    pub chi2: f64,
+}
+
+/// Weighted least squares of a line through (x, y, weight) points (weights 1/σ², or 1 for an
+/// unweighted fit).
+///
+/// ```
+/// let l = engine::stats::line_fit(&[(0.0, 1.0, 1.0), (1.0, 3.0, 1.0), (2.0, 5.0, 1.0)]);
+/// assert!((l.slope - 2.0).abs() < 1e-15 && (l.intercept - 1.0).abs() < 1e-15 && l.chi2 < 1e-28);
+/// ```
+pub fn line_fit(points: &[(f64, f64, f64)]) -> Line {
+    let sw: f64 = points.iter().map(|p| p.2).sum();
+    let mx = points.iter().map(|p| p.2 * p.0).sum::<f64>() / sw;
+    let my = points.iter().map(|p| p.2 * p.1).sum::<f64>() / sw;
+    let sxx: f64 = points.iter().map(|p| p.2 * (p.0 - mx).powi(2)).sum();
+    let sxy: f64 = points.iter().map(|p| p.2 * (p.0 - mx) * (p.1 - my)).sum();
+    let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+    let intercept = my - slope * mx;
+    let chi2 = points
+        .iter()
+        .map(|p| p.2 * (p.1 - intercept - slope * p.0).powi(2))
+        .sum();
+    Line {
+        slope,
+        intercept,
+        chi2,
+    }
+}

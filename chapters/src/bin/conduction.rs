@@ -25,7 +25,7 @@ use chapters::{exit_on_input_error, parse_args};
 use clap::{Parser, ValueEnum};
 use engine::hydrostatics::{Column, Profiles};
 use engine::mesh::{Block, Mesh};
-use engine::stats::mean_stderr;
+use engine::stats::{line_fit, mean_stderr};
 use engine::{Counters, Flight, Free, Gravity, InputError, Scene, Side, Simulation, Wall, Walls};
 use engine::{init, theory};
 use rand::SeedableRng;
@@ -85,14 +85,8 @@ struct Args {
     /// a short pilot run measures ΔT*/ΔT and sets g. The density sweep always holds Fr* = H(ρ̄_A).
     #[arg(long)]
     fr_star: bool,
-    /// Save the state of every initial condition to this file at the end (or on Ctrl-C), to
-    /// continue with --resume. Single states only.
-    #[arg(long)]
-    checkpoint: Option<PathBuf>,
-    /// Continue the runs saved in this file (to their planned end, or to --collisions per initial
-    /// condition); the result is bit for bit that of an uninterrupted run.
-    #[arg(long)]
-    resume: Option<PathBuf>,
+    #[command(flatten)]
+    saving: checkpoint::Flags,
     /// A study of the conductivity ratio instead of one state.
     #[arg(long, value_enum)]
     sweep: Option<Sweep>,
@@ -569,8 +563,8 @@ impl Outcome {
 /// One state, its initial conditions advanced under a checkpoint session: new, or resumed from
 /// `--resume` and measured up to `--collisions` per initial condition in blocks of the saved size.
 fn checkpointed_study(base: State, args: &Args) -> (Outcome, Plan) {
-    let session = Session::new(PROGRAM, args.checkpoint.clone(), &args.out);
-    let ((state, mut plan), mut runs): ((State, Plan), Vec<Initial>) = match &args.resume {
+    let session = Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out);
+    let ((state, mut plan), mut runs): ((State, Plan), Vec<Initial>) = match &args.saving.resume {
         Some(file) => exit_on_input_error(session.resume(file)),
         None => {
             let state = if args.fr_star {
@@ -585,7 +579,7 @@ fn checkpointed_study(base: State, args: &Args) -> (Outcome, Plan) {
             ((state, plan), runs)
         }
     };
-    if let (Some(_), Some(c)) = (&args.resume, args.collisions) {
+    if let (Some(_), Some(c)) = (&args.saving.resume, args.collisions) {
         let blocks = (c / plan.per_block) as usize;
         if blocks < plan.blocks {
             exit_on_input_error::<(), _>(Err(InputError::range(
@@ -660,13 +654,13 @@ const FIXED_BY_CHECKPOINT: [&str; 12] = [
 ];
 
 fn check(args: &Args, state: &State) -> Result<(), InputError> {
-    if args.sweep.is_some() && (args.checkpoint.is_some() || args.resume.is_some()) {
+    if args.sweep.is_some() && (args.saving.checkpoint.is_some() || args.saving.resume.is_some()) {
         return Err(InputError::Contradiction(
             "checkpoint/resume: a --sweep runs many states; checkpoint single states".into(),
         ));
     }
     checkpoint::refuse_fixed_flags::<Args>(
-        args.resume.is_some(),
+        args.saving.resume.is_some(),
         &FIXED_BY_CHECKPOINT,
         "--collisions, --out and --checkpoint",
     )?;
@@ -1086,23 +1080,18 @@ fn relaxation_time(curve: &[Vec<f64>]) -> Option<(f64, f64, f64)> {
     let (e_inf, _) = mean_stderr(&tail.iter().map(|r| r[1]).collect::<Vec<_>>());
     let scatter =
         (tail.iter().map(|r| (r[1] - e_inf).powi(2)).sum::<f64>() / tail.len() as f64).sqrt();
-    let pts: Vec<(f64, f64)> = curve
+    let pts: Vec<(f64, f64, f64)> = curve
         .iter()
         .filter(|r| r[0] >= 0.3)
         .take_while(|r| (r[1] - e_inf).abs() > 5.0 * scatter)
-        .map(|r| (r[0], (r[1] - e_inf).abs().ln()))
+        .map(|r| (r[0], (r[1] - e_inf).abs().ln(), 1.0))
         .collect();
     if pts.len() < 5 {
         return None;
     }
-    let n = pts.len() as f64;
-    let (sx, sy) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
-    let (mx, my) = (sx / n, sy / n);
-    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
-    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
-    let slope = sxy / sxx;
+    let line = line_fit(&pts);
     let sign = (curve[0][1] - e_inf).signum();
-    Some((-slope, e_inf, sign * (my - slope * mx).exp()))
+    Some((-line.slope, e_inf, sign * line.intercept.exp()))
 }
 
 fn inputs(s: &mut Summary, args: &Args, state: &State, plan: Plan) {
@@ -1218,10 +1207,12 @@ fn write_sweep(
         Sweep::Density => (1, "ρ̄_A", "ratio_vs_density"),
         Sweep::N => (0, "N", "ratio_vs_n"),
     };
-    // states whose mean flow shows convection are drawn apart
+    // states whose mean flow shows convection (flow χ², column 20, above twice its value at rest)
+    // are drawn apart and left out of the headline
     let convects: Vec<bool> = outcomes
         .iter()
-        .map(|o| o.flow_chi2() > 2.0 * o.flow_chi2_at_rest())
+        .zip(&rows)
+        .map(|(o, r)| r[20] > 2.0 * o.flow_chi2_at_rest())
         .collect();
     let pick = |conv: bool| {
         rows.iter()
@@ -1291,10 +1282,10 @@ fn write_sweep(
     run_facts(&mut summary, &refs);
     // the headline of a sweep: the mean ratio over its conducting points (weights 1/stderr²),
     // leaving out the states whose mean flow shows convection
-    let (w, wx) = outcomes
+    let (w, wx) = convects
         .iter()
         .zip(&rows)
-        .filter(|(o, _)| o.flow_chi2() <= 2.0 * o.flow_chi2_at_rest())
+        .filter(|(c, _)| !**c)
         .fold((0.0, 0.0), |a, (_, r)| {
             let w = 1.0 / (r[15] * r[15]);
             (a.0 + w, a.1 + w * r[14])
@@ -1312,7 +1303,7 @@ fn write_sweep(
         "conduction sweep over {}:",
         format!("{sweep:?}").to_lowercase()
     );
-    for (o, r) in outcomes.iter().zip(&rows) {
+    for (k, (o, r)) in outcomes.iter().zip(&rows).enumerate() {
         println!(
             "  N = {:5}  ρ̄_A = {:.2}  Fr = {:.3}  C_t = {:.2}: C_t* = {:.3}, ΔT*/ΔT = {:.4} ± {:.4}, k_sim/k_theo = {:.4} ± {:.4} (bulk {:.4} ± {:.4}), flow χ² = {:.2}{}  [{:.0} s]",
             o.state.n,
@@ -1327,11 +1318,7 @@ fn write_sweep(
             r[16],
             r[17],
             r[20],
-            if o.flow_chi2() > 2.0 * o.flow_chi2_at_rest() {
-                " (convects)"
-            } else {
-                ""
-            },
+            if convects[k] { " (convects)" } else { "" },
             r[19]
         );
     }

@@ -21,7 +21,7 @@ use chapters::stationary::{measure_block, thermal_relaxation_time};
 use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::mesh::{Block, Mesh};
-use engine::stats::mean_stderr;
+use engine::stats::{line_fit, mean_stderr};
 use engine::{Gravity, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
@@ -80,13 +80,8 @@ struct Args {
     /// A reduced run that finishes in seconds.
     #[arg(long)]
     quick: bool,
-    /// Save every run's state to this file at the end (or on Ctrl-C), to continue with --resume.
-    #[arg(long)]
-    checkpoint: Option<PathBuf>,
-    /// Continue the runs saved in this file to their planned end; the result is bit for bit that of
-    /// an uninterrupted run.
-    #[arg(long)]
-    resume: Option<PathBuf>,
+    #[command(flatten)]
+    saving: checkpoint::Flags,
 }
 
 const T_BOTTOM: f64 = 1.0;
@@ -517,30 +512,12 @@ fn costs(s: &mut Summary, runs: &[Run]) {
 /// freedom when the errors undershoot the scatter).
 fn onset_fit(points: &[(f64, f64, f64)]) -> (f64, f64, f64, f64) {
     let chi2 = |rc: f64| -> (f64, f64, f64) {
-        let w: Vec<f64> = points
+        let pts: Vec<(f64, f64, f64)> = points
             .iter()
-            .map(|p| 1.0 / (p.2 * p.2).max(1e-12))
+            .map(|p| ((p.0 - rc).max(0.0), p.1, 1.0 / (p.2 * p.2).max(1e-12)))
             .collect();
-        let xs: Vec<f64> = points.iter().map(|p| (p.0 - rc).max(0.0)).collect();
-        let sw: f64 = w.iter().sum();
-        let mx = xs.iter().zip(&w).map(|(x, w)| w * x).sum::<f64>() / sw;
-        let my = points.iter().zip(&w).map(|(p, w)| w * p.1).sum::<f64>() / sw;
-        let sxx: f64 = xs.iter().zip(&w).map(|(x, w)| w * (x - mx).powi(2)).sum();
-        let sxy: f64 = xs
-            .iter()
-            .zip(points)
-            .zip(&w)
-            .map(|((x, p), w)| w * (x - mx) * (p.1 - my))
-            .sum();
-        let a = if sxx > 0.0 { sxy / sxx } else { 0.0 };
-        let b = my - a * mx;
-        let c: f64 = xs
-            .iter()
-            .zip(points)
-            .zip(&w)
-            .map(|((x, p), w)| w * (p.1 - b - a * x).powi(2))
-            .sum();
-        (c, a, b)
+        let line = line_fit(&pts);
+        (line.chi2, line.slope, line.intercept)
     };
     let lo = points.iter().map(|p| p.0).fold(f64::INFINITY, f64::min);
     let hi = points.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max);
@@ -967,12 +944,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         )));
     }
     exit_on_input_error(checkpoint::refuse_fixed_flags::<Args>(
-        args.resume.is_some(),
+        args.saving.resume.is_some(),
         &FIXED_BY_CHECKPOINT,
         "--out and --checkpoint",
     ));
-    let session = Session::new(PROGRAM, args.checkpoint.clone(), &args.out);
-    let (context, runs) = match &args.resume {
+    let session = Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out);
+    let (context, runs) = match &args.saving.resume {
         Some(file) => exit_on_input_error(session.resume::<Context, Run>(file)),
         None => {
             let context = new_context(&args, base);
@@ -980,7 +957,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             (context, runs)
         }
     };
-    if !args.onset && !args.map && args.resume.is_none() {
+    if !args.onset && !args.map && args.saving.resume.is_none() {
         let b = context.base;
         println!(
             "convection, N = {}, ρ_A = {}, Fr = {}: J = {:.4}, relaxation τ = {:.0}",

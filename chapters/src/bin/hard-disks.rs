@@ -58,14 +58,8 @@ struct Args {
     /// Measure the equation of state over ρ_A = 0.05 … 0.70.
     #[arg(long)]
     sweep: bool,
-    /// Save the full state of the run to this file when it ends (or is interrupted by Ctrl-C), to
-    /// continue it later with --resume.
-    #[arg(long)]
-    checkpoint: Option<PathBuf>,
-    /// Continue the run saved in this file, in blocks of its size, up to --collisions in total; the
-    /// result is bit for bit that of an uninterrupted run with the same block size.
-    #[arg(long)]
-    resume: Option<PathBuf>,
+    #[command(flatten)]
+    saving: checkpoint::Flags,
 }
 
 /// Validated parameters of one run.
@@ -320,8 +314,8 @@ fn run_facts(summary: &mut Summary, states: &[State]) {
 /// The run of a single state: new, or resumed from a checkpoint and extended to `--collisions`;
 /// saved at the end with `--checkpoint`, or on Ctrl-C ([`checkpoint::Session`]).
 fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
-    let session = checkpoint::Session::new(PROGRAM, args.checkpoint.clone(), &args.out);
-    let mut run = match &args.resume {
+    let session = checkpoint::Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out);
+    let mut run = match &args.saving.resume {
         Some(file) => {
             let ((), mut saved): ((), Vec<Run>) = exit_on_input_error(session.resume(file));
             exit_on_input_error(saved.pop().ok_or_else(|| {
@@ -357,7 +351,7 @@ fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
     let t = s.temperature;
     let mut summary = Summary::default();
     inputs(&mut summary, args, s.density, p);
-    if let Some(file) = &args.resume {
+    if let Some(file) = &args.saving.resume {
         summary.input("resumed_from", file.display().to_string());
     }
     run_facts(&mut summary, std::slice::from_ref(&s));
@@ -677,13 +671,13 @@ const PROGRAM: &str = "hard-disks";
 const FIXED_BY_CHECKPOINT: [&str; 6] = ["n", "density", "relax", "blocks", "seed", "quick"];
 
 fn check_checkpointing(args: &Args) -> Result<(), InputError> {
-    if args.sweep && (args.checkpoint.is_some() || args.resume.is_some()) {
+    if args.sweep && (args.saving.checkpoint.is_some() || args.saving.resume.is_some()) {
         return Err(InputError::Contradiction(
             "checkpoint/resume: a --sweep runs many states at once; checkpoint single runs".into(),
         ));
     }
     checkpoint::refuse_fixed_flags::<Args>(
-        args.resume.is_some(),
+        args.saving.resume.is_some(),
         &FIXED_BY_CHECKPOINT,
         "--collisions (the new total), --out and --checkpoint",
     )

@@ -74,13 +74,8 @@ struct Args {
     /// A reduced run that finishes in seconds.
     #[arg(long)]
     quick: bool,
-    /// Save the computation to this file at the end (or on Ctrl-C), to continue with --resume.
-    #[arg(long)]
-    checkpoint: Option<PathBuf>,
-    /// Continue the computation saved in this file to its planned end; the result is bit for bit
-    /// that of an uninterrupted run.
-    #[arg(long)]
-    resume: Option<PathBuf>,
+    #[command(flatten)]
+    saving: checkpoint::Flags,
 }
 
 const T_BOTTOM: f64 = 1.0;
@@ -624,12 +619,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Args = parse_args();
     exit_on_input_error(check(&args));
     exit_on_input_error(checkpoint::refuse_fixed_flags::<Args>(
-        args.resume.is_some(),
+        args.saving.resume.is_some(),
         &FIXED_BY_CHECKPOINT,
         "--out and --checkpoint",
     ));
-    let session = Session::new(PROGRAM, args.checkpoint.clone(), &args.out);
-    let (progress, pending) = match &args.resume {
+    let session = Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out);
+    let (progress, pending) = match &args.saving.resume {
         Some(file) => {
             let (p, runs): (Progress, Vec<StageRun>) = exit_on_input_error(session.resume(file));
             (p, Some(runs))
