@@ -7,9 +7,12 @@
 //! temperature mode between two walls held at fixed temperatures, L apart. The conduction chapter of
 //! the book measures it.
 
+use crate::checkpoint::Resumable;
 use engine::mesh::{Block, Mesh};
-use engine::{EventQueue, Flight, InputError, Simulation, theory};
+use engine::{EventQueue, Flight, Free, InputError, Simulation, theory};
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+use std::time::Instant;
 
 /// The slowest thermal relaxation time τ = L²/(π²κ) of a gas at area density `rho` and temperature
 /// `t` between walls `l` apart (σ = m = k_B = 1).
@@ -51,4 +54,87 @@ pub fn measure_block<F: Flight, Q: EventQueue>(
 pub fn over(blocks: &[Block], f: impl Fn(&Block) -> f64) -> (f64, f64) {
     let (m, s) = engine::mesh::over_blocks(blocks, f);
     (m, s.unwrap_or(f64::NAN))
+}
+
+/// One initial condition of a stationary study without gravity on its way: relaxing in block-long
+/// chunks, then measured in `blocks` blocks of `per_block` collisions on a square mesh of
+/// `mesh_cells` per side. It advances a chunk at a time and can be saved in between
+/// ([`Resumable`]).
+#[derive(Serialize, Deserialize)]
+pub struct MeshRun {
+    /// The simulation.
+    pub sim: Simulation,
+    relax: u64,
+    relaxed: u64,
+    mesh_cells: usize,
+    blocks: usize,
+    per_block: u64,
+    /// The mesh, laid at the first measured block.
+    pub mesh: Option<Mesh<Free>>,
+    /// CPU seconds spent on this run, its setup included.
+    pub seconds: f64,
+}
+
+impl MeshRun {
+    /// A run of `sim` that relaxes for `relax` collisions, then measures; `setup` is the CPU time
+    /// spent building `sim`.
+    pub fn new(
+        sim: Simulation,
+        relax: u64,
+        mesh_cells: usize,
+        blocks: usize,
+        per_block: u64,
+        setup: f64,
+    ) -> Self {
+        MeshRun {
+            sim,
+            relax,
+            relaxed: 0,
+            mesh_cells,
+            blocks,
+            per_block,
+            mesh: None,
+            seconds: setup,
+        }
+    }
+
+    /// The blocks measured so far.
+    pub fn blocks(&self) -> &[Block] {
+        self.mesh.as_ref().map_or(&[], |m| m.blocks())
+    }
+}
+
+impl Resumable for MeshRun {
+    fn advance(&mut self) -> bool {
+        let clock = Instant::now();
+        let sim = &mut self.sim;
+        if self.relaxed < self.relax {
+            let chunk = self.per_block.min(self.relax - self.relaxed);
+            sim.run_collisions(chunk, &mut ());
+            self.relaxed += chunk;
+        } else {
+            let cells = [self.mesh_cells; 2];
+            if !crate::exit_on_input_error(measure_block(
+                sim,
+                &mut self.mesh,
+                cells,
+                self.blocks,
+                self.per_block,
+            )) {
+                return false;
+            }
+        }
+        self.seconds += clock.elapsed().as_secs_f64();
+        true
+    }
+
+    fn progress(&self) -> String {
+        format!(
+            "{} of {} relaxation collisions, {} of {} blocks",
+            self.relaxed,
+            self.relax,
+            self.blocks().len(),
+            self.blocks
+        )
+    }
 }

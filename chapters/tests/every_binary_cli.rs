@@ -6,7 +6,7 @@ mod common;
 use common::run;
 use std::path::Path;
 
-const BINARIES: [&str; 10] = [
+const BINARIES: [&str; 11] = [
     env!("CARGO_BIN_EXE_two-balls"),
     env!("CARGO_BIN_EXE_hard-rods"),
     env!("CARGO_BIN_EXE_bouncer"),
@@ -16,6 +16,7 @@ const BINARIES: [&str; 10] = [
     env!("CARGO_BIN_EXE_thermal-slip"),
     env!("CARGO_BIN_EXE_conduction"),
     env!("CARGO_BIN_EXE_convection"),
+    env!("CARGO_BIN_EXE_couette"),
     env!("CARGO_BIN_EXE_bench"),
 ];
 

@@ -2,19 +2,9 @@
 //! columns, the physics their quick runs can already show, and one-line errors with exit code 2.
 
 mod common;
-use common::{assert_refused, header, quick};
+use common::{assert_refused, header, quick, value};
 use serde_json::Value;
 use std::path::Path;
-
-fn value(s: &Value, key: &str) -> (f64, f64) {
-    let r = &s["results"][key];
-    (
-        r["value"]
-            .as_f64()
-            .unwrap_or_else(|| panic!("results.{key}")),
-        r["stderr"].as_f64().unwrap_or(f64::NAN),
-    )
-}
 
 #[test]
 fn conduction_balances_the_heat_and_reports_the_conductivity() {

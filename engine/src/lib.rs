@@ -24,6 +24,7 @@ pub mod cells;
 pub mod error;
 pub mod fel;
 pub mod flight;
+pub mod grad_couette;
 pub mod hydrostatics;
 pub mod init;
 pub mod maxwellization;

@@ -14,14 +14,14 @@
 //! v_z = −q/(8p) (eq 58). Both stages run several independent initial conditions in parallel;
 //! error bars are from blocks. `--table5` runs both systems of Table 5.
 
-use chapters::checkpoint::{self, CheckpointError, Resumable, Session};
+use chapters::checkpoint::{self, CheckpointError, Session};
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::stationary::{collisions_in, measure_block, over, thermal_relaxation_time};
+use chapters::stationary::{MeshRun, collisions_in, over, thermal_relaxation_time};
 use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
-use engine::mesh::{Block, Mesh};
+use engine::mesh::Block;
 use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
@@ -185,85 +185,36 @@ struct Stage {
     seconds: f64,
 }
 
-/// One initial condition of one stage on its way: relaxing in block-long chunks, then measured in
-/// blocks on the mesh. It advances a chunk at a time and can be saved in between.
-#[derive(Serialize, Deserialize)]
-struct StageRun {
-    sim: Simulation,
-    relax: u64,
-    relaxed: u64,
-    mesh_cells: usize,
-    blocks: usize,
-    per_block: u64,
-    mesh: Option<Mesh<Free>>,
-    seconds: f64,
-}
-
-impl StageRun {
-    /// Stage [A] (`sides` = None, periodic sides) or [B] (side walls at the profile `sides`).
-    fn new(system: &System, sides: Option<&[f64]>, plan: Plan, seed: u64) -> Self {
-        let clock = Instant::now();
-        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
-        let l = system.side();
-        let periodic = [sides.is_none(), false];
-        let r = exit_on_input_error(init::positions(
-            system.n,
-            [l, l],
-            periodic,
-            1.0,
-            init::Placement::Random,
-            &mut rng,
-        ));
-        let disks = init::disks_of_one_species(&r, 1.0, system.mean_t(), &mut rng);
-        let sim = exit_on_input_error(Simulation::new(&system.scene(sides), &disks, Free, seed));
-        StageRun {
-            sim,
-            relax: plan.relax,
-            relaxed: 0,
-            mesh_cells: system.mesh,
-            blocks: plan.blocks,
-            per_block: if sides.is_none() {
-                plan.per_block_a
-            } else {
-                plan.per_block_b
-            },
-            mesh: None,
-            seconds: clock.elapsed().as_secs_f64(),
-        }
-    }
-}
-
-impl Resumable for StageRun {
-    fn advance(&mut self) -> bool {
-        let clock = Instant::now();
-        let sim = &mut self.sim;
-        if self.relaxed < self.relax {
-            let chunk = self.per_block.min(self.relax - self.relaxed);
-            sim.run_collisions(chunk, &mut ());
-            self.relaxed += chunk;
-        } else {
-            let cells = [self.mesh_cells; 2];
-            if !exit_on_input_error(measure_block(
-                sim,
-                &mut self.mesh,
-                cells,
-                self.blocks,
-                self.per_block,
-            )) {
-                return false;
-            }
-        }
-        self.seconds += clock.elapsed().as_secs_f64();
-        true
-    }
-
-    fn progress(&self) -> String {
-        let blocks = self.mesh.as_ref().map_or(0, |m| m.blocks().len());
-        format!(
-            "{} of {} relaxation collisions, {blocks} of {} blocks",
-            self.relaxed, self.relax, self.blocks
-        )
-    }
+/// One initial condition of stage [A] (`sides` = None, periodic sides) or [B] (side walls at the
+/// profile `sides`).
+fn stage_run(system: &System, sides: Option<&[f64]>, plan: Plan, seed: u64) -> MeshRun {
+    let clock = Instant::now();
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+    let l = system.side();
+    let periodic = [sides.is_none(), false];
+    let r = exit_on_input_error(init::positions(
+        system.n,
+        [l, l],
+        periodic,
+        1.0,
+        init::Placement::Random,
+        &mut rng,
+    ));
+    let disks = init::disks_of_one_species(&r, 1.0, system.mean_t(), &mut rng);
+    let sim = exit_on_input_error(Simulation::new(&system.scene(sides), &disks, Free, seed));
+    let per_block = if sides.is_none() {
+        plan.per_block_a
+    } else {
+        plan.per_block_b
+    };
+    MeshRun::new(
+        sim,
+        plan.relax,
+        system.mesh,
+        plan.blocks,
+        per_block,
+        clock.elapsed().as_secs_f64(),
+    )
 }
 
 /// The whole computation: the systems, their plans, and the stages finished so far ([A] then [B]
@@ -282,7 +233,7 @@ impl Progress {
     fn finish(
         mut self,
         session: &Session,
-        mut pending: Option<Vec<StageRun>>,
+        mut pending: Option<Vec<MeshRun>>,
     ) -> Result<Self, CheckpointError> {
         while self.done.len() < 2 * self.systems.len() {
             let k = self.done.len();
@@ -291,15 +242,12 @@ impl Progress {
             let seed = self.seed + if is_b { 1000 } else { 0 };
             let runs = pending.take().unwrap_or_else(|| {
                 (0..self.runs as u64)
-                    .map(|r| StageRun::new(&system, profile.as_deref(), plan, seed + r))
+                    .map(|r| stage_run(&system, profile.as_deref(), plan, seed + r))
                     .collect()
             });
             let runs = session.run(&self, runs)?;
             self.done.push(Stage {
-                blocks: runs
-                    .iter()
-                    .flat_map(|r| r.mesh.as_ref().map_or(&[][..], |m| m.blocks()).to_vec())
-                    .collect(),
+                blocks: runs.iter().flat_map(|r| r.blocks().to_vec()).collect(),
                 counters: runs
                     .iter()
                     .fold(Counters::default(), |a, r| a + r.sim.counters()),
@@ -626,7 +574,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let session = Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out);
     let (progress, pending) = match &args.saving.resume {
         Some(file) => {
-            let (p, runs): (Progress, Vec<StageRun>) = exit_on_input_error(session.resume(file));
+            let (p, runs): (Progress, Vec<MeshRun>) = exit_on_input_error(session.resume(file));
             (p, Some(runs))
         }
         None => (new_progress(&args), None),

@@ -53,3 +53,14 @@ pub fn resume(bin: &str, ckpt: &Path, out: &Path) -> serde_json::Value {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
 }
+
+/// The value and standard error (NaN if none) of the headline `key` of a summary.
+pub fn value(s: &serde_json::Value, key: &str) -> (f64, f64) {
+    let r = &s["results"][key];
+    (
+        r["value"]
+            .as_f64()
+            .unwrap_or_else(|| panic!("results.{key}")),
+        r["stderr"].as_f64().unwrap_or(f64::NAN),
+    )
+}

@@ -1,0 +1,1166 @@
+//! `couette`: plane Couette flow of a dilute gas of hard disks against Grad's theory (notes §§6–7,
+//! eqs 97–117, Figs 13–16).
+//!
+//! The system of §6.1: an L × L box, periodic along x, between thermal non-slip walls at
+//! y = ±L/2 sliding with ±v₀ at T₀ = 1 (engine [`Wall::MovingThermal`]), ρ_A = 0.01. The gas shears,
+//! heats up in the middle and sends heat to the walls, with a heat flux along the flow as well. Each
+//! state relaxes for `--relax` thermal relaxation times, then is measured on the observation mesh in
+//! blocks, over `--runs` independent initial conditions in parallel (error bars from blocks).
+//!
+//! Measured against Grad's closed solution of §6.4 (engine::grad_couette) as the notes' §7 does:
+//! the uniform stresses P_xy and P_yy give the strain γ* (eq 110) and K (eq 114); a least-squares fit
+//! of eq 113 (corrected) to T(y) gives T_max; then T'(y), q_y (eq 115), q_x (eq 111) and p (eq 97)
+//! are the theory's profiles beside the measured ones, and γ(y) = τ v_x' (eq 98) is measured row by
+//! row. `--sweep` adds the notes' v₀ series 0.25 … 128 for the non-linear law ξ(γ) against Newton's.
+
+use chapters::checkpoint::{self, CheckpointError, Session};
+use chapters::fields::write_profile;
+use chapters::output::{Headline, Summary, write_csv};
+use chapters::plot::{Chart, Figure, Series};
+use chapters::stationary::{MeshRun, collisions_in, over, thermal_relaxation_time};
+use chapters::{exit_on_input_error, parse_args};
+use clap::Parser;
+use engine::grad_couette::{self as grad, TemperatureProfile};
+use engine::mesh::Block;
+use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
+use rand::SeedableRng;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+#[derive(Parser, Debug)]
+#[command(
+    about = "Plane Couette flow of a dilute hard-disk gas against Grad's theory (notes §§6–7)",
+    allow_negative_numbers = true
+)]
+struct Args {
+    /// Number of disks; several, comma-separated, run each (the first is the main system).
+    #[arg(long, value_delimiter = ',', default_value = "7680")]
+    n: Vec<usize>,
+    /// Area density ρ_A.
+    #[arg(long, default_value_t = 0.01)]
+    density: f64,
+    /// Speed of the walls, ±v₀ (in units of √(k_BT₀/m)).
+    #[arg(long, default_value_t = 1.4)]
+    v0: f64,
+    /// Also run the notes' series v₀ = 0.25, 0.5, …, 128 (§6.1) at every N.
+    #[arg(long)]
+    sweep: bool,
+    /// Mesh cells per side [default: 20 for N = 7680, 23 for N = 2539 as in §7, else about 19 disks
+    /// per cell].
+    #[arg(long)]
+    mesh: Option<usize>,
+    /// Relaxation, in thermal relaxation times τ = L²/(π²κ) at T₀.
+    #[arg(long, default_value_t = 20.0)]
+    relax: f64,
+    /// Measurement per initial condition, in τ.
+    #[arg(long, default_value_t = 200.0)]
+    measure: f64,
+    /// Collisions measured per initial condition (overrides --measure).
+    #[arg(long)]
+    collisions: Option<u64>,
+    /// Independent initial conditions per state (run in parallel).
+    #[arg(long, default_value_t = 2)]
+    runs: usize,
+    /// Blocks per initial condition, for the error bars.
+    #[arg(long, default_value_t = 20)]
+    blocks: usize,
+    /// Seed of the first initial condition (the others follow it).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "out/couette")]
+    out: PathBuf,
+    /// A reduced run that finishes in seconds.
+    #[arg(long)]
+    quick: bool,
+    #[command(flatten)]
+    saving: checkpoint::Flags,
+}
+
+/// Temperature of the walls.
+const T0: f64 = 1.0;
+
+/// The notes' v₀ series (§6.1).
+const SWEEP: [f64; 10] = [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0];
+
+/// One channel: N disks at area density ρ_A between walls at ±v₀.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+struct Channel {
+    n: usize,
+    density: f64,
+    v0: f64,
+    mesh: usize,
+}
+
+impl Channel {
+    fn new(n: usize, density: f64, v0: f64, mesh: Option<usize>) -> Result<Self, InputError> {
+        if !(16..=1_000_000).contains(&n) {
+            return Err(InputError::range("n", n, "16 … 1000000"));
+        }
+        if !(density > 0.0 && density <= 0.1) {
+            return Err(InputError::range(
+                "density",
+                density,
+                "0 < ρ_A ≤ 0.1 (a dilute gas, where Grad's theory applies)",
+            ));
+        }
+        if !(v0 > 0.0 && v0 <= 1000.0) {
+            return Err(InputError::range("v0", v0, "0 < v₀ ≤ 1000"));
+        }
+        let mesh = mesh.unwrap_or(match n {
+            7680 => 20,
+            2539 => 23,
+            _ => ((n as f64 / 19.2).sqrt().round() as usize).max(4),
+        });
+        if !(4..=200).contains(&mesh) {
+            return Err(InputError::range("mesh", mesh, "4 … 200 cells per side"));
+        }
+        Ok(Channel {
+            n,
+            density,
+            v0,
+            mesh,
+        })
+    }
+    fn side(&self) -> f64 {
+        init::square_box_side(self.n, self.density, 1.0)
+    }
+    fn mean_free_path(&self) -> f64 {
+        theory::mean_free_path(self.density, theory::chi_henderson(self.density), 1.0)
+    }
+    /// ε = (v₀/2)√(m/(ρ_A T₀ N)) (eq 108): the strain of a uniform shear without slip.
+    fn epsilon(&self) -> f64 {
+        0.5 * self.v0 / (self.density * T0 * self.n as f64).sqrt()
+    }
+    fn tau(&self) -> f64 {
+        thermal_relaxation_time(self.side(), self.density, T0)
+    }
+    fn collisions_in(&self, time: f64) -> u64 {
+        collisions_in(self.n, self.density, T0, time)
+    }
+    fn scene(&self) -> Scene {
+        let wall = |velocity| Wall::MovingThermal {
+            temperature: T0,
+            velocity,
+        };
+        let l = self.side();
+        let mut scene = Scene::new(
+            l,
+            l,
+            Walls::new(
+                Wall::Periodic,
+                Wall::Periodic,
+                wall(-self.v0),
+                wall(self.v0),
+            ),
+        );
+        // algorithm cells holding about one disk each, as in the thermal-slip scene
+        let n = self.n as f64 / (l * l);
+        scene.cell_side = Some((1.0 / n.sqrt()).max(1.0));
+        scene
+    }
+
+    /// One initial condition: disks at random, Maxwellian at T₀ about the linear shear profile.
+    fn run(&self, plan: Plan, seed: u64) -> MeshRun {
+        let clock = Instant::now();
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+        let l = self.side();
+        let r = exit_on_input_error(init::positions(
+            self.n,
+            [l, l],
+            [true, false],
+            1.0,
+            init::Placement::Random,
+            &mut rng,
+        ));
+        let mut disks = init::disks_of_one_species(&r, 1.0, T0, &mut rng);
+        for d in &mut disks {
+            d.v.x += self.v0 * (2.0 * d.r.y / l - 1.0);
+        }
+        let sim = exit_on_input_error(Simulation::new(&self.scene(), &disks, Free, seed));
+        MeshRun::new(
+            sim,
+            plan.relax,
+            self.mesh,
+            plan.blocks,
+            plan.per_block,
+            clock.elapsed().as_secs_f64(),
+        )
+    }
+}
+
+/// How long a state runs, in collisions.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+struct Plan {
+    relax: u64,
+    blocks: usize,
+    per_block: u64,
+}
+
+/// One state's measurement, pooled over its initial conditions.
+#[derive(Serialize, Deserialize)]
+struct Stage {
+    blocks: Vec<Block>,
+    counters: Counters,
+    seconds: f64,
+}
+
+/// The whole computation: the channels, their plans, and the states finished so far. A checkpoint
+/// saves it with the current state's runs.
+#[derive(Serialize, Deserialize)]
+struct Progress {
+    channels: Vec<Channel>,
+    plans: Vec<Plan>,
+    runs: usize,
+    seed: u64,
+    done: Vec<Stage>,
+}
+
+impl Progress {
+    fn finish(
+        mut self,
+        session: &Session,
+        mut pending: Option<Vec<MeshRun>>,
+    ) -> Result<Self, CheckpointError> {
+        while self.done.len() < self.channels.len() {
+            let k = self.done.len();
+            let (channel, plan) = (self.channels[k], self.plans[k]);
+            let seed = self.seed + 1000 * k as u64;
+            let runs = pending.take().unwrap_or_else(|| {
+                (0..self.runs as u64)
+                    .map(|r| channel.run(plan, seed + r))
+                    .collect()
+            });
+            let runs = session.run(&self, runs)?;
+            self.done.push(Stage {
+                blocks: runs.iter().flat_map(|r| r.blocks().to_vec()).collect(),
+                counters: runs
+                    .iter()
+                    .fold(Counters::default(), |a, r| a + r.sim.counters()),
+                seconds: runs.iter().map(|r| r.seconds).sum(),
+            });
+        }
+        Ok(self)
+    }
+}
+
+// ANCHOR: measurements
+/// Height of mesh row `k` from the middle of the channel (the notes' origin).
+fn height(b: &Block, k: usize) -> f64 {
+    b.grid.centre(1, k) - 0.5 * b.grid.size[1]
+}
+
+/// P_xy and P_yy: the momentum flux through the interior horizontal mesh lines (crossings and
+/// collisions, eq 11), averaged over them. The lines on the walls carry no collisions, so they are
+/// left out.
+fn stresses(b: &Block) -> (f64, f64) {
+    let m = b.grid.cells[1];
+    let sum = (1..m).fold(Vec2::ZERO, |s, k| s + b.line_flux(1, k).total_momentum());
+    let mean = (1.0 / (m - 1) as f64) * sum;
+    (mean.x, mean.y)
+}
+
+/// The strain γ = τ v_x' of row `k` (eq 98), with Grad's τ (eq 83) at the row's pressure and
+/// temperature and v_x' from central differences of the row velocities (one-sided at the walls).
+fn strain(b: &Block, k: usize) -> f64 {
+    let m = b.grid.cells[1];
+    let (lo, hi) = (k.saturating_sub(1), (k + 1).min(m - 1));
+    let dv = (b.row(hi).velocity.x - b.row(lo).velocity.x) / (b.grid.h(1) * (hi - lo) as f64);
+    let f = b.row(k);
+    grad::relaxation_time(f.pressure(), f.temperature) * dv
+}
+
+/// T'(y) of row `k`, by the same differences.
+fn temperature_slope(b: &Block, k: usize) -> f64 {
+    let m = b.grid.cells[1];
+    let (lo, hi) = (k.saturating_sub(1), (k + 1).min(m - 1));
+    (b.row(hi).temperature - b.row(lo).temperature) / (b.grid.h(1) * (hi - lo) as f64)
+}
+
+/// The bulk: rows within the middle half of the channel, |y| < L/4, away from the wall layers.
+fn bulk_rows(b: &Block) -> Vec<usize> {
+    let l = b.grid.size[1];
+    (0..b.grid.cells[1])
+        .filter(|&k| height(b, k).abs() < 0.25 * l)
+        .collect()
+}
+
+/// γ averaged over the bulk rows.
+fn bulk_strain(b: &Block) -> f64 {
+    let rows = bulk_rows(b);
+    rows.iter().map(|&k| strain(b, k)).sum::<f64>() / rows.len() as f64
+}
+
+/// γ* of §7(a): the uniform strain whose stress ratio (eq 110) is the measured P_xy/P_yy (NaN beyond
+/// the range of eq 110).
+fn strain_from_stresses(b: &Block) -> f64 {
+    let (p_xy, p_yy) = stresses(b);
+    grad::strain_from_stress_ratio(p_xy / p_yy).unwrap_or(f64::NAN)
+}
+// ANCHOR_END: measurements
+
+/// A measured profile: per mesh row, mean and block standard error.
+type Profile = Vec<(f64, f64)>;
+
+fn profile(blocks: &[Block], f: impl Fn(&Block, usize) -> f64) -> Profile {
+    (0..blocks[0].grid.cells[1])
+        .map(|k| over(blocks, |b| f(b, k)))
+        .collect()
+}
+
+/// What a state measured and what Grad's theory says for it.
+struct Analysis {
+    channel: Channel,
+    stage: Stage,
+    y: Vec<f64>,
+    gamma: Profile,
+    t: Profile,
+    dt: Profile,
+    v_x: Profile,
+    q_x: Profile,
+    q_y: Profile,
+    p: Profile,
+    /// The exact energy balance q_y + P_xy v_x, zero at every height in a stationary state.
+    energy_balance: Profile,
+    p_xy_rows: Profile,
+    p_yy_rows: Profile,
+    p_xy: (f64, f64),
+    p_yy: (f64, f64),
+    xi: (f64, f64),
+    gamma_theory: (f64, f64),
+    gamma_bulk: (f64, f64),
+    /// Wall tractions: x-momentum given to the gas by the top and by the bottom wall, per unit time
+    /// and length (−P_xy and +P_xy).
+    traction: [(f64, f64); 2],
+    /// T_max fitted with 1 … M/4 rows left out at each wall (§7(b)).
+    t_max_fits: Vec<(usize, f64)>,
+    /// The theory's profile (eq 113 corrected, T_max from the fit without the wall quarters).
+    theory: Option<TemperatureProfile>,
+    /// The same fit with the draft's eq 113 (√K y).
+    printed: Option<TemperatureProfile>,
+    /// Grad's wall-layer length at γ* (engine::grad_couette::wall_layer_length).
+    wall_layer: Option<f64>,
+    /// Largest relative difference between eqs 99–102 integrated at γ*, T_max and the closed forms
+    /// (T, q_x/γq_y, q_y) over the span the integration is good for.
+    closed_form_deviation: Option<f64>,
+}
+
+/// Rows with `leave` rows left out at each wall, as (y, T, 1/stderr²) for the T_max fit.
+fn fit_points(a_y: &[f64], t: &Profile, leave: usize) -> Vec<(f64, f64, f64)> {
+    let m = t.len();
+    (leave..m - leave)
+        .map(|k| (a_y[k], t[k].0, 1.0 / t[k].1.max(1e-12).powi(2)))
+        .collect()
+}
+
+impl Analysis {
+    fn new(channel: Channel, stage: Stage) -> Self {
+        let blocks = &stage.blocks;
+        let m = blocks[0].grid.cells[1];
+        let y: Vec<f64> = (0..m).map(|k| height(&blocks[0], k)).collect();
+        let row = |f: fn(&engine::Fields) -> f64| profile(blocks, move |b, k| f(&b.row(k)));
+        let line = |f: fn(Vec2) -> f64| {
+            profile(blocks, move |b, k| {
+                // the row's two bounding lines; a wall line carries only the wall's share
+                let l = b.grid.cells[1];
+                let (lo, hi) = (k.max(1), (k + 1).min(l - 1));
+                let s = (lo..=hi).fold(Vec2::ZERO, |s, j| s + b.line_flux(1, j).total_momentum());
+                f((1.0 / (hi - lo + 1) as f64) * s)
+            })
+        };
+        let p_xy = over(blocks, |b| stresses(b).0);
+        let p_yy = over(blocks, |b| stresses(b).1);
+        let gamma_theory = over(blocks, strain_from_stresses);
+        let k = grad::profile_constant(gamma_theory.0, p_yy.0);
+        let t = row(|f| f.temperature);
+        let fits: Vec<(usize, f64)> = (1..=m / 4)
+            .map(|leave| {
+                let fit = TemperatureProfile::fit(k, &fit_points(&y, &t, leave));
+                (leave, fit.t_max)
+            })
+            .collect();
+        let usable = k > 0.0 && gamma_theory.0.is_finite();
+        let theory = usable.then(|| TemperatureProfile::fit(k, &fit_points(&y, &t, m / 4)));
+        let printed = usable.then(|| TemperatureProfile::fit(k / 2.0, &fit_points(&y, &t, m / 4)));
+        let wall_layer =
+            theory.and_then(|p| grad::wall_layer_length(gamma_theory.0, p_yy.0, p.t_max));
+        let closed_form_deviation = theory.zip(wall_layer).and_then(|(p, lambda)| {
+            closed_form_deviation(
+                gamma_theory.0,
+                p_yy.0,
+                p,
+                (20.0 * lambda).min(0.5 * channel.side()),
+            )
+        });
+        let tops = [engine::Side::Top, engine::Side::Bottom];
+        Analysis {
+            channel,
+            y,
+            gamma: profile(blocks, strain),
+            dt: profile(blocks, temperature_slope),
+            v_x: row(|f| f.velocity.x),
+            q_x: row(|f| f.heat_flux().x),
+            q_y: row(|f| f.heat_flux().y),
+            p: row(|f| f.pressure()),
+            energy_balance: profile(blocks, |b, k| {
+                let f = b.row(k);
+                f.heat_flux().y + stresses(b).0 * f.velocity.x
+            }),
+            p_xy_rows: line(|v| v.x),
+            p_yy_rows: line(|v| v.y),
+            t,
+            p_xy,
+            p_yy,
+            xi: over(blocks, |b| {
+                let (xy, yy) = stresses(b);
+                xy / yy
+            }),
+            gamma_theory,
+            gamma_bulk: over(blocks, bulk_strain),
+            traction: tops.map(|side| over(blocks, |b| b.wall_flux(side).momentum.x)),
+            t_max_fits: fits,
+            theory,
+            printed,
+            wall_layer,
+            closed_form_deviation,
+            stage,
+        }
+    }
+
+    /// The theory's q_y (eq 115) at height y.
+    fn q_y_theory(&self, p: &TemperatureProfile, y: f64) -> f64 {
+        -grad::conductivity(self.gamma_theory.0, self.p_yy.0, p.temperature(y)) * p.slope(y)
+    }
+}
+
+/// Integrates eqs 99–102 at the fitted state up to `span` and returns the largest relative
+/// difference from the closed forms (eq 113 corrected for T, eq 111, eq 115).
+fn closed_form_deviation(
+    gamma: f64,
+    p_yy: f64,
+    profile: TemperatureProfile,
+    span: f64,
+) -> Option<f64> {
+    let p_xy = grad::stress_ratio(gamma) * p_yy;
+    let s = grad::integrate(p_xy, p_yy, gamma, profile.t_max, span, 4000)?;
+    let worst = s[1..]
+        .iter()
+        .map(|c| {
+            let t = (profile.temperature(c.y) / c.t - 1.0).abs();
+            let ratio = (c.q_x / (gamma * c.q_y) / grad::heat_flux_ratio(gamma) - 1.0).abs();
+            let q_y =
+                -grad::conductivity(gamma, p_yy, profile.temperature(c.y)) * profile.slope(c.y);
+            t.max(ratio).max((q_y / c.q_y - 1.0).abs())
+        })
+        .fold(0.0, f64::max);
+    Some(worst)
+}
+
+fn plan_for(channel: &Channel, args: &Args) -> Plan {
+    let tau = channel.tau();
+    let (relax, measure) = if args.quick {
+        (args.relax.min(2.0), args.measure.min(4.0))
+    } else {
+        (args.relax, args.measure)
+    };
+    let total = args
+        .collisions
+        .unwrap_or_else(|| channel.collisions_in(measure * tau));
+    Plan {
+        relax: channel.collisions_in(relax * tau),
+        blocks: args.blocks,
+        per_block: total.div_ceil(args.blocks as u64).max(1),
+    }
+}
+
+fn headline(x: (f64, f64), reference: Option<f64>, source: &str) -> Headline {
+    Headline {
+        value: x.0,
+        stderr: Some(x.1),
+        reference,
+        source: source.into(),
+    }
+}
+
+/// The notes' γ* for N = 7680, v₀ = 1.4 (§7): 0.0669 ± 0.0004.
+fn notes_gamma(c: &Channel) -> Option<f64> {
+    (c.n == 7680 && (c.v0 - 1.4).abs() < 1e-12 && (c.density - 0.01).abs() < 1e-12)
+        .then_some(0.0669)
+}
+
+fn summarize(s: &mut Summary, a: &Analysis) {
+    s.result(
+        "gamma_theory",
+        headline(
+            a.gamma_theory,
+            notes_gamma(&a.channel),
+            "γ* from the measured P_xy/P_yy through eq 110 (§7(a)); reference: the notes' 0.0669 ± 0.0004 for N = 7680, v₀ = 1.4",
+        ),
+    );
+    s.result(
+        "gamma_bulk",
+        headline(
+            a.gamma_bulk,
+            Some(a.gamma_theory.0),
+            "γ = τ v_x' (eq 98) measured row by row and averaged over |y| < L/4; reference: γ* (eq 110)",
+        ),
+    );
+    s.result(
+        "xi",
+        headline(
+            a.xi,
+            Some(grad::stress_ratio(a.gamma_bulk.0)),
+            "P_xy/P_yy; reference: eq 110 at the measured bulk γ",
+        ),
+    );
+    s.result(
+        "xi_newton",
+        headline(
+            (-a.gamma_bulk.0, a.gamma_bulk.1),
+            None,
+            "Newton's linear law ξ = −γ (eq 117) at the measured bulk γ, for comparison with xi",
+        ),
+    );
+    s.result(
+        "Pxy",
+        headline(
+            a.p_xy,
+            Some(-a.traction[0].0),
+            "y-flux of x-momentum through the interior mesh lines (crossings + collisions); reference: minus the top wall's traction",
+        ),
+    );
+    s.result(
+        "Pyy",
+        headline(
+            a.p_yy,
+            None,
+            "y-flux of y-momentum through the interior mesh lines",
+        ),
+    );
+    // rms relative departure of the interior rows from the mean, against the rms relative error
+    // of a row: a spread no larger than the errors is uniform within them
+    let spread = |rows: &Profile, mean: f64| {
+        let interior = &rows[1..rows.len() - 1];
+        let rms = |f: &dyn Fn(&(f64, f64)) -> f64| {
+            (interior.iter().map(|r| f(r).powi(2)).sum::<f64>() / interior.len() as f64).sqrt()
+        };
+        (rms(&|r| r.0 / mean - 1.0), rms(&|r| r.1 / mean.abs()))
+    };
+    for (key, rows, mean, notes) in [
+        ("Pxy_spread", &a.p_xy_rows, a.p_xy.0, "0.1 %"),
+        ("Pyy_spread", &a.p_yy_rows, a.p_yy.0, "0.008 %"),
+    ] {
+        let (value, error) = spread(rows, mean);
+        s.result(
+            key,
+            Headline {
+                value,
+                stderr: Some(error),
+                reference: None,
+                source: format!(
+                    "rms relative departure of the interior rows from the mean; stderr: the rms relative error of one row; the notes report about {notes} for N = 2539"
+                ),
+            },
+        );
+    }
+    if let Some(p) = a.theory {
+        let (t_max, e) = over(&a.stage.blocks, |b| {
+            let t = profile(std::slice::from_ref(b), |b, k| b.row(k).temperature);
+            let w: Profile = t.iter().zip(&a.t).map(|(x, all)| (x.0, all.1)).collect();
+            TemperatureProfile::fit(p.k, &fit_points(&a.y, &w, a.y.len() / 4)).t_max
+        });
+        s.result(
+            "T_max",
+            headline(
+                (t_max, e),
+                Some(p.t_max),
+                "T_max of eq 113 (corrected) fitted to T(y) over |y| < L/4, per block; reference: the fit to the pooled profile",
+            ),
+        );
+        s.result(
+            "K",
+            Headline {
+                value: p.k,
+                stderr: None,
+                reference: None,
+                source: "eq 114 at γ* and P_yy".into(),
+            },
+        );
+    }
+    if let Some(lambda) = a.wall_layer {
+        s.result(
+            "wall_layer_length",
+            Headline {
+                value: lambda,
+                stderr: None,
+                reference: Some(a.channel.mean_free_path()),
+                source: "e-folding length of departures from the uniform strain in eqs 99–102 at γ*; reference: the mean free path".into(),
+            },
+        );
+    }
+    if let Some(d) = a.closed_form_deviation {
+        s.result(
+            "closed_form_deviation",
+            Headline {
+                value: d,
+                stderr: None,
+                reference: Some(0.0),
+                source: "largest relative difference between eqs 99–102 integrated numerically and eqs 111, 113 (corrected), 115".into(),
+            },
+        );
+    }
+    let q_scale = over(&a.stage.blocks, |b| {
+        let rows = bulk_rows(b);
+        rows.iter()
+            .map(|&k| b.row(k).heat_flux().y.abs())
+            .fold(0.0, f64::max)
+    })
+    .0;
+    let balance = over(&a.stage.blocks, |b| {
+        let rows = bulk_rows(b);
+        let p_xy = stresses(b).0;
+        let sum: f64 = rows
+            .iter()
+            .map(|&k| {
+                let f = b.row(k);
+                f.heat_flux().y + p_xy * f.velocity.x
+            })
+            .sum();
+        sum / (rows.len() as f64 * q_scale)
+    });
+    s.result(
+        "energy_balance",
+        headline(
+            balance,
+            Some(0.0),
+            "mean of q_y + P_xy v_x over the bulk rows, over the largest bulk |q_y|: the exact energy balance makes it 0; block errors",
+        ),
+    );
+}
+
+fn charts(
+    a: &Analysis,
+    others: &[&Analysis],
+    dir: &Path,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let c = &a.channel;
+    let half = 0.5 * c.side();
+    let l = c.side();
+    let title = |what: &str| format!("{what} (N = {}, ρ_A = {}, v₀ = {})", c.n, c.density, c.v0);
+    let scaled = |p: &Profile| -> (Vec<(f64, f64)>, Vec<f64>) {
+        (
+            a.y.iter().zip(p).map(|(y, v)| (y / l, v.0)).collect(),
+            p.iter().map(|v| v.1).collect(),
+        )
+    };
+    let data = |label: &str, p: &Profile| {
+        let (pts, err) = scaled(p);
+        Series::data(label, pts, Some(err))
+    };
+    let across = |f: &dyn Fn(f64) -> f64| -> Vec<(f64, f64)> {
+        (0..=200)
+            .map(|i| {
+                let y = -half + l * i as f64 / 200.0;
+                (y / l, f(y))
+            })
+            .collect()
+    };
+    // Fig. 13: γ(y) against γ*
+    let g = a.gamma_theory.0;
+    Chart {
+        title: title("Fig. 13: strain γ = τ v_x'"),
+        x_label: "y/L".into(),
+        y_label: "γ".into(),
+        series: vec![
+            data("measured, eq 98", &a.gamma),
+            Series::line(
+                format!("γ* = {g:.4} from P_xy/P_yy, eq 110"),
+                vec![(-0.5, g), (0.5, g)],
+            ),
+            Series::line(
+                format!("ε = {:.4}, eq 108", c.epsilon()),
+                vec![(-0.5, c.epsilon()), (0.5, c.epsilon())],
+            ),
+        ],
+    }
+    .write(dir, "gamma")?;
+    if let (Some(p), Some(pr)) = (a.theory, a.printed) {
+        // Fig. 14: T' against eq 113, for every N at this v₀
+        let mut series = vec![data(&format!("measured, N = {}", c.n), &a.dt)];
+        series.push(Series::line(
+            "eqs 112–114 (eq 113 corrected)",
+            across(&|y| p.slope(y)),
+        ));
+        series.push(Series::line(
+            "eq 113 as printed (√K y)",
+            across(&|y| pr.slope(y)),
+        ));
+        for o in others {
+            let pts =
+                o.y.iter()
+                    .zip(&o.dt)
+                    .map(|(y, v)| (y / o.channel.side(), v.0))
+                    .collect();
+            series.push(Series::data(
+                format!("measured, N = {}", o.channel.n),
+                pts,
+                Some(o.dt.iter().map(|v| v.1).collect()),
+            ));
+        }
+        Chart {
+            title: title("Fig. 14: temperature gradient T'"),
+            x_label: "y/L".into(),
+            y_label: "T' (k_BT₀/σ)".into(),
+            series,
+        }
+        .write(dir, "temperature_gradient")?;
+        Chart {
+            title: title("Temperature"),
+            x_label: "y/L".into(),
+            y_label: "k_BT/k_BT₀".into(),
+            series: vec![
+                data("measured", &a.t),
+                Series::line(
+                    format!("eq 113 corrected, T_max = {:.4}", p.t_max),
+                    across(&|y| p.temperature(y)),
+                ),
+                Series::line(
+                    format!("eq 113 as printed, T_max = {:.4}", pr.t_max),
+                    across(&|y| pr.temperature(y)),
+                ),
+            ],
+        }
+        .write(dir, "temperature")?;
+        // Fig. 15: q_y against eq 115
+        Chart {
+            title: title("Fig. 15: heat flux across the channel q_y"),
+            x_label: "y/L".into(),
+            y_label: "q_y (k_BT₀ √(k_BT₀/m)/σ)".into(),
+            series: vec![
+                data("measured", &a.q_y),
+                Series::line("eq 115", across(&|y| a.q_y_theory(&p, y))),
+                Series::line(
+                    "−P_xy v_x (exact energy balance)",
+                    a.y.iter()
+                        .zip(&a.v_x)
+                        .map(|(y, v)| (y / l, -a.p_xy.0 * v.0))
+                        .collect(),
+                ),
+            ],
+        }
+        .write(dir, "heat_flux_y")?;
+        // Fig. 16: q_x against eq 111
+        let ratio = grad::heat_flux_ratio(g);
+        let mut series = vec![
+            data(&format!("measured, N = {}", c.n), &a.q_x),
+            Series::line(
+                "eq 111 with eq 115",
+                across(&|y| ratio * g * a.q_y_theory(&p, y)),
+            ),
+        ];
+        for o in others {
+            let pts =
+                o.y.iter()
+                    .zip(&o.q_x)
+                    .map(|(y, v)| (y / o.channel.side(), v.0))
+                    .collect();
+            series.push(Series::data(
+                format!("measured, N = {}", o.channel.n),
+                pts,
+                Some(o.q_x.iter().map(|v| v.1).collect()),
+            ));
+        }
+        Chart {
+            title: title("Fig. 16: heat flux along the channel q_x"),
+            x_label: "y/L".into(),
+            y_label: "q_x (k_BT₀ √(k_BT₀/m)/σ)".into(),
+            series,
+        }
+        .write(dir, "heat_flux_x")?;
+    }
+    let p97 = grad::pressure(g, a.p_yy.0);
+    Chart {
+        title: title("Pressure and the uniform stresses"),
+        x_label: "y/L".into(),
+        y_label: "pressure (k_BT₀/σ²)".into(),
+        series: vec![
+            data("p = tr P/2", &a.p),
+            Series::line(
+                format!("eq 97 at γ*: {p97:.6}"),
+                vec![(-0.5, p97), (0.5, p97)],
+            ),
+            data(
+                "eq 97 with the local γ(y)",
+                &a.gamma
+                    .iter()
+                    .map(|gm| {
+                        (
+                            a.p_yy.0 - 1.5 * gm.0 * a.p_xy.0,
+                            1.5 * gm.1 * a.p_xy.0.abs(),
+                        )
+                    })
+                    .collect(),
+            ),
+            data("P_yy", &a.p_yy_rows),
+        ],
+    }
+    .write(dir, "pressure")?;
+    Chart {
+        title: title("Flow velocity"),
+        x_label: "y/L".into(),
+        y_label: "v_x (√(k_BT₀/m))".into(),
+        series: vec![
+            data("measured", &a.v_x),
+            Series::line("walls ±v₀", vec![(-0.5, -c.v0), (0.5, c.v0)]),
+        ],
+    }
+    .write(dir, "velocity")?;
+    Ok(())
+}
+
+fn write_state(
+    a: &Analysis,
+    others: &[&Analysis],
+    dir: &Path,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let m = a.y.len();
+    let theory = |k: usize| -> [f64; 4] {
+        a.theory.map_or([f64::NAN; 4], |p| {
+            let y = a.y[k];
+            let qy = a.q_y_theory(&p, y);
+            [
+                p.temperature(y),
+                p.slope(y),
+                qy,
+                grad::heat_flux_ratio(a.gamma_theory.0) * a.gamma_theory.0 * qy,
+            ]
+        })
+    };
+    let rows: Vec<Vec<f64>> = (0..m)
+        .map(|k| {
+            let th = theory(k);
+            let mut r = vec![a.y[k]];
+            for p in [&a.gamma, &a.t, &a.v_x, &a.q_x, &a.q_y, &a.p] {
+                r.push(p[k].0);
+            }
+            for p in [&a.gamma, &a.t, &a.v_x, &a.q_x, &a.q_y, &a.p, &a.dt] {
+                r.push(p[k].1);
+            }
+            r.push(a.dt[k].0);
+            r.extend(th);
+            r.push(a.p_xy_rows[k].0);
+            r.push(a.p_yy_rows[k].0);
+            r.push(a.energy_balance[k].0);
+            r.push(a.energy_balance[k].1);
+            r
+        })
+        .collect();
+    write_csv(
+        dir,
+        "profiles.csv",
+        &[
+            "y",
+            "gamma",
+            "T",
+            "v_x",
+            "q_x",
+            "q_y",
+            "p",
+            "gamma_stderr",
+            "T_stderr",
+            "v_x_stderr",
+            "q_x_stderr",
+            "q_y_stderr",
+            "p_stderr",
+            "dT_stderr",
+            "dT",
+            "T_theory",
+            "dT_theory",
+            "q_y_theory",
+            "q_x_theory",
+            "P_xy",
+            "P_yy",
+            "energy_balance",
+            "energy_balance_stderr",
+        ],
+        &rows,
+    )?;
+    write_csv(
+        dir,
+        "t_max_fits.csv",
+        &["rows_left_out", "T_max"],
+        &a.t_max_fits
+            .iter()
+            .map(|&(k, t)| vec![k as f64, t])
+            .collect::<Vec<_>>(),
+    )?;
+    write_profile(dir, "rows.csv", 1, &a.stage.blocks)?;
+    charts(a, others, dir)
+}
+
+/// The sweep's table and the chart of the non-linear stress law against Newton's.
+fn write_sweep(analyses: &[Analysis], dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    let rows: Vec<Vec<f64>> = analyses
+        .iter()
+        .map(|a| {
+            vec![
+                a.channel.n as f64,
+                a.channel.v0,
+                a.channel.epsilon(),
+                a.gamma_bulk.0,
+                a.gamma_bulk.1,
+                a.gamma_theory.0,
+                a.gamma_theory.1,
+                a.xi.0,
+                a.xi.1,
+                a.p_xy.0,
+                a.p_yy.0,
+                a.theory.map_or(f64::NAN, |p| p.t_max),
+                a.t[a.y.len() / 2].0,
+                a.stage.counters.collisions as f64,
+            ]
+        })
+        .collect();
+    write_csv(
+        dir,
+        "sweep.csv",
+        &[
+            "n",
+            "v0",
+            "epsilon",
+            "gamma_bulk",
+            "gamma_bulk_stderr",
+            "gamma_theory",
+            "gamma_theory_stderr",
+            "xi",
+            "xi_stderr",
+            "Pxy",
+            "Pyy",
+            "T_max",
+            "T_middle",
+            "collisions",
+        ],
+        &rows,
+    )?;
+    let top = analyses
+        .iter()
+        .map(|a| a.gamma_bulk.0)
+        .fold(grad::GAMMA_LIMIT, f64::max);
+    let curve = |f: &dyn Fn(f64) -> f64, to: f64| {
+        (0..=200)
+            .map(|i| to * i as f64 / 200.0)
+            .map(|g| (g, f(g)))
+            .collect()
+    };
+    let mut series = vec![
+        Series::line(
+            "eq 110 (Grad, uniform strain)",
+            curve(&grad::stress_ratio, grad::GAMMA_LIMIT),
+        ),
+        Series::line("Newton: ξ = −γ (eq 117)", curve(&|g| -g, top)),
+    ];
+    let mut ns: Vec<usize> = analyses.iter().map(|a| a.channel.n).collect();
+    ns.dedup();
+    for n in ns {
+        let of: Vec<&Analysis> = analyses.iter().filter(|a| a.channel.n == n).collect();
+        series.push(Series::data(
+            format!("measured, N = {n}"),
+            of.iter().map(|a| (a.gamma_bulk.0, a.xi.0)).collect(),
+            Some(of.iter().map(|a| a.xi.1).collect()),
+        ));
+    }
+    Chart {
+        title: "Stress ratio ξ = P_xy/P_yy against the bulk strain γ, v₀ = 0.25 … 128".into(),
+        x_label: "γ = τ v_x' (bulk)".into(),
+        y_label: "ξ = P_xy/P_yy".into(),
+        series,
+    }
+    .write(dir, "xi_vs_gamma")?;
+    Ok(())
+}
+
+fn check(args: &Args) -> Result<(), InputError> {
+    if args.n.is_empty() || args.n.len() > 8 {
+        return Err(InputError::range("n", args.n.len(), "1 … 8 values"));
+    }
+    if !(1..=256).contains(&args.runs) {
+        return Err(InputError::range("runs", args.runs, "1 … 256"));
+    }
+    if !(2..=1000).contains(&args.blocks) {
+        return Err(InputError::range("blocks", args.blocks, "2 … 1000"));
+    }
+    if !(0.0..=1e4).contains(&args.relax) {
+        return Err(InputError::range(
+            "relax",
+            args.relax,
+            "0 … 10000 relaxation times",
+        ));
+    }
+    if !(args.measure > 0.0 && args.measure <= 1e5) {
+        return Err(InputError::range(
+            "measure",
+            args.measure,
+            "0 < x ≤ 100000 relaxation times",
+        ));
+    }
+    if args.collisions == Some(0) {
+        return Err(InputError::range("collisions", 0, "≥ 1"));
+    }
+    Ok(())
+}
+
+const PROGRAM: &str = "couette";
+
+/// Flags that describe the runs, which a resumed computation takes from its checkpoint.
+const FIXED_BY_CHECKPOINT: [&str; 12] = [
+    "n",
+    "density",
+    "v0",
+    "sweep",
+    "mesh",
+    "relax",
+    "measure",
+    "collisions",
+    "runs",
+    "blocks",
+    "seed",
+    "quick",
+];
+
+fn new_progress(args: &Args) -> Progress {
+    let mut v0s = vec![args.v0];
+    if args.sweep {
+        v0s.extend(SWEEP.iter().filter(|&&v| v != args.v0));
+    }
+    let mut channels = Vec::new();
+    for &n in &args.n {
+        for &v0 in &v0s {
+            channels.push(exit_on_input_error(Channel::new(
+                n,
+                args.density,
+                v0,
+                args.mesh,
+            )));
+        }
+    }
+    Progress {
+        plans: channels.iter().map(|c| plan_for(c, args)).collect(),
+        channels,
+        runs: args.runs,
+        seed: args.seed,
+        done: Vec::new(),
+    }
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Args = parse_args();
+    exit_on_input_error(check(&args));
+    exit_on_input_error(checkpoint::refuse_fixed_flags::<Args>(
+        args.saving.resume.is_some(),
+        &FIXED_BY_CHECKPOINT,
+        "--out and --checkpoint",
+    ));
+    let session = Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out);
+    let (progress, pending) = match &args.saving.resume {
+        Some(file) => {
+            let (p, runs): (Progress, Vec<MeshRun>) = exit_on_input_error(session.resume(file));
+            (p, Some(runs))
+        }
+        None => (new_progress(&args), None),
+    };
+    let clock = Instant::now();
+    let progress = exit_on_input_error(progress.finish(&session, pending));
+    let wall = clock.elapsed().as_secs_f64();
+    let plans = progress.plans.clone();
+    let analyses: Vec<Analysis> = progress
+        .channels
+        .iter()
+        .zip(progress.done)
+        .map(|(&c, stage)| Analysis::new(c, stage))
+        .collect();
+    let main = &analyses[0];
+    let c = main.channel;
+    let mut summary = Summary::default();
+    summary.input("n", c.n);
+    summary.input(
+        "all_n",
+        progress.channels.iter().map(|c| c.n).collect::<Vec<_>>(),
+    );
+    summary.input("density", c.density);
+    summary.input("v0", c.v0);
+    summary.input("t0", T0);
+    summary.input(
+        "sweep",
+        analyses.len() > progress.channels.iter().filter(|x| x.v0 == c.v0).count(),
+    );
+    summary.input("mesh", c.mesh);
+    summary.input("relax_tau", args.relax);
+    summary.input("measure_tau", args.measure);
+    summary.input("runs", progress.runs);
+    summary.input("blocks", plans[0].blocks);
+    summary.input("seed", progress.seed);
+    summary.input("quick", args.quick);
+    summary.input("side", c.side());
+    summary.input("mean_free_path", c.mean_free_path());
+    summary.input("epsilon", c.epsilon());
+    let total = analyses
+        .iter()
+        .fold(Counters::default(), |s, a| s + a.stage.counters);
+    let cpu: f64 = analyses.iter().map(|a| a.stage.seconds).sum();
+    summary.run("collisions", total.collisions);
+    summary.run("wall_hits", total.wall_hits);
+    summary.run("cell_crossings", total.crossings);
+    summary.run("wall_seconds", wall);
+    summary.run("cpu_seconds", cpu);
+    summary.run("collisions_per_second", total.collisions as f64 / cpu);
+    summary.run("collisions_per_block", plans[0].per_block);
+    summary.run("relaxation_collisions", plans[0].relax);
+    summary.run("tau", c.tau());
+    summary.run(
+        "note",
+        "counts and seconds cover every state and initial condition, relaxation included; rates per core",
+    );
+    summarize(&mut summary, main);
+    for (k, a) in analyses.iter().enumerate() {
+        let dir = if k == 0 {
+            args.out.clone()
+        } else {
+            args.out
+                .join(format!("n{}-v0-{}", a.channel.n, a.channel.v0))
+        };
+        let others: Vec<&Analysis> = analyses
+            .iter()
+            .filter(|o| o.channel.v0 == a.channel.v0 && o.channel.n != a.channel.n)
+            .collect();
+        write_state(a, &others, &dir)?;
+        println!(
+            "N = {:5}, v₀ = {:6}: ε = {:.4}, γ* = {:.5} ± {:.5} (eq 110), bulk γ = {:.5} ± {:.5}, ξ = {:.5} ± {:.5}, P_xy = {:.4e}, P_yy = {:.4e}, T_max = {}",
+            a.channel.n,
+            a.channel.v0,
+            a.channel.epsilon(),
+            a.gamma_theory.0,
+            a.gamma_theory.1,
+            a.gamma_bulk.0,
+            a.gamma_bulk.1,
+            a.xi.0,
+            a.xi.1,
+            a.p_xy.0,
+            a.p_yy.0,
+            a.theory
+                .map_or("— (beyond eq 110)".into(), |p| format!("{:.4}", p.t_max)),
+        );
+    }
+    if analyses.len() > 1 {
+        write_sweep(&analyses, &args.out)?;
+    }
+    let path = summary.write(&args.out)?;
+    println!(
+        "{} collisions in {:.1} s ({:.2e} per CPU second); wrote {} and profiles.csv, plots",
+        total.collisions,
+        wall,
+        total.collisions as f64 / cpu,
+        path.display()
+    );
+    Ok(())
+}
