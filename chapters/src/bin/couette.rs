@@ -20,6 +20,7 @@ use chapters::plot::{Chart, Figure, Series};
 use chapters::stationary::{MeshRun, collisions_in, over, thermal_relaxation_time};
 use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
+use engine::Fields;
 use engine::grad_couette::{self as grad, TemperatureProfile};
 use engine::mesh::Block;
 use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
@@ -46,6 +47,10 @@ struct Args {
     /// Also run the notes' series v₀ = 0.25, 0.5, …, 128 (§6.1) at every N.
     #[arg(long)]
     sweep: bool,
+    /// Run every N after the first at the ε (eq 108) of the first, v₀ scaled by √(N/N₁), as the
+    /// notes compare their two systems "with about the same strain" (Figs 14, 16).
+    #[arg(long)]
+    same_strain: bool,
     /// Mesh cells per side [default: 20 for N = 7680, 23 for N = 2539 as in §7, else about 19 disks
     /// per cell].
     #[arg(long)]
@@ -211,6 +216,8 @@ struct Stage {
 #[derive(Serialize, Deserialize)]
 struct Progress {
     channels: Vec<Channel>,
+    sweep: bool,
+    same_strain: bool,
     plans: Vec<Plan>,
     runs: usize,
     seed: u64,
@@ -261,14 +268,25 @@ fn stresses(b: &Block) -> (f64, f64) {
     (mean.x, mean.y)
 }
 
-/// The strain γ = τ v_x' of row `k` (eq 98), with Grad's τ (eq 83) at the row's pressure and
-/// temperature and v_x' from central differences of the row velocities (one-sided at the walls).
-fn strain(b: &Block, k: usize) -> f64 {
+/// The strain γ = τ v_x' of row `k` (eq 98), with Grad's τ (eq 83) at the row's temperature and
+/// pressure `p` (the measured tr P/2, as the notes do, or Boltzmann's nT), and v_x' from central
+/// differences of the row velocities (one-sided at the walls).
+fn strain_at(b: &Block, k: usize, p: fn(&Fields) -> f64) -> f64 {
     let m = b.grid.cells[1];
     let (lo, hi) = (k.saturating_sub(1), (k + 1).min(m - 1));
     let dv = (b.row(hi).velocity.x - b.row(lo).velocity.x) / (b.grid.h(1) * (hi - lo) as f64);
     let f = b.row(k);
-    grad::relaxation_time(f.pressure(), f.temperature) * dv
+    grad::relaxation_time(p(&f), f.temperature) * dv
+}
+
+/// γ of row `k` with the measured pressure.
+fn strain(b: &Block, k: usize) -> f64 {
+    strain_at(b, k, Fields::pressure)
+}
+
+/// The ideal-gas pressure nT of a row, which Boltzmann's and Grad's theory assume.
+fn ideal_pressure(f: &Fields) -> f64 {
+    f.number_density * f.temperature
 }
 
 /// T'(y) of row `k`, by the same differences.
@@ -286,10 +304,10 @@ fn bulk_rows(b: &Block) -> Vec<usize> {
         .collect()
 }
 
-/// γ averaged over the bulk rows.
-fn bulk_strain(b: &Block) -> f64 {
+/// γ averaged over the bulk rows, with τ at the pressure `p`.
+fn bulk_strain(b: &Block, p: fn(&Fields) -> f64) -> f64 {
     let rows = bulk_rows(b);
-    rows.iter().map(|&k| strain(b, k)).sum::<f64>() / rows.len() as f64
+    rows.iter().map(|&k| strain_at(b, k, p)).sum::<f64>() / rows.len() as f64
 }
 
 /// γ* of §7(a): the uniform strain whose stress ratio (eq 110) is the measured P_xy/P_yy (NaN beyond
@@ -330,6 +348,8 @@ struct Analysis {
     xi: (f64, f64),
     gamma_theory: (f64, f64),
     gamma_bulk: (f64, f64),
+    /// The same with τ at Boltzmann's pressure nT.
+    gamma_bulk_ideal: (f64, f64),
     /// Wall tractions: x-momentum given to the gas by the top and by the bottom wall, per unit time
     /// and length (−P_xy and +P_xy).
     traction: [(f64, f64); 2],
@@ -359,7 +379,7 @@ impl Analysis {
         let blocks = &stage.blocks;
         let m = blocks[0].grid.cells[1];
         let y: Vec<f64> = (0..m).map(|k| height(&blocks[0], k)).collect();
-        let row = |f: fn(&engine::Fields) -> f64| profile(blocks, move |b, k| f(&b.row(k)));
+        let row = |f: fn(&Fields) -> f64| profile(blocks, move |b, k| f(&b.row(k)));
         let line = |f: fn(Vec2) -> f64| {
             profile(blocks, move |b, k| {
                 // the row's two bounding lines; a wall line carries only the wall's share
@@ -417,7 +437,8 @@ impl Analysis {
                 xy / yy
             }),
             gamma_theory,
-            gamma_bulk: over(blocks, bulk_strain),
+            gamma_bulk: over(blocks, |b| bulk_strain(b, Fields::pressure)),
+            gamma_bulk_ideal: over(blocks, |b| bulk_strain(b, ideal_pressure)),
             traction: tops.map(|side| over(blocks, |b| b.wall_flux(side).momentum.x)),
             t_max_fits: fits,
             theory,
@@ -504,6 +525,14 @@ fn summarize(s: &mut Summary, a: &Analysis) {
             a.gamma_bulk,
             Some(a.gamma_theory.0),
             "γ = τ v_x' (eq 98) measured row by row and averaged over |y| < L/4; reference: γ* (eq 110)",
+        ),
+    );
+    s.result(
+        "gamma_bulk_ideal",
+        headline(
+            a.gamma_bulk_ideal,
+            Some(a.gamma_theory.0),
+            "as gamma_bulk, with τ (eq 83) at Boltzmann's pressure nT instead of the measured p; reference: γ*",
         ),
     );
     s.result(
@@ -639,6 +668,34 @@ fn summarize(s: &mut Summary, a: &Analysis) {
     );
 }
 
+/// Adds, for each of the `others` systems, its measured profile `pick` and its theory curve
+/// `theory(system, T profile, y)`, against y/L.
+fn overlay(
+    series: &mut Vec<Series>,
+    others: &[&Analysis],
+    pick: fn(&Analysis) -> &Profile,
+    theory: &dyn Fn(&Analysis, &TemperatureProfile, f64) -> f64,
+) {
+    for o in others {
+        let (l, c) = (o.channel.side(), o.channel);
+        let p = pick(o);
+        series.push(Series::data(
+            format!("measured, N = {}, v₀ = {:.3}", c.n, c.v0),
+            o.y.iter().zip(p).map(|(y, v)| (y / l, v.0)).collect(),
+            Some(p.iter().map(|v| v.1).collect()),
+        ));
+        if let Some(th) = o.theory {
+            let curve = (0..=200)
+                .map(|i| {
+                    let y = l * (i as f64 / 200.0 - 0.5);
+                    (y / l, theory(o, &th, y))
+                })
+                .collect();
+            series.push(Series::line(format!("theory, N = {}", c.n), curve));
+        }
+    }
+}
+
 fn charts(
     a: &Analysis,
     others: &[&Analysis],
@@ -696,18 +753,7 @@ fn charts(
             "eq 113 as printed (√K y)",
             across(&|y| pr.slope(y)),
         ));
-        for o in others {
-            let pts =
-                o.y.iter()
-                    .zip(&o.dt)
-                    .map(|(y, v)| (y / o.channel.side(), v.0))
-                    .collect();
-            series.push(Series::data(
-                format!("measured, N = {}", o.channel.n),
-                pts,
-                Some(o.dt.iter().map(|v| v.1).collect()),
-            ));
-        }
+        overlay(&mut series, others, |o| &o.dt, &|_, p, y| p.slope(y));
         Chart {
             title: title("Fig. 14: temperature gradient T'"),
             x_label: "y/L".into(),
@@ -759,18 +805,10 @@ fn charts(
                 across(&|y| ratio * g * a.q_y_theory(&p, y)),
             ),
         ];
-        for o in others {
-            let pts =
-                o.y.iter()
-                    .zip(&o.q_x)
-                    .map(|(y, v)| (y / o.channel.side(), v.0))
-                    .collect();
-            series.push(Series::data(
-                format!("measured, N = {}", o.channel.n),
-                pts,
-                Some(o.q_x.iter().map(|v| v.1).collect()),
-            ));
-        }
+        overlay(&mut series, others, |o| &o.q_x, &|o, p, y| {
+            let g = o.gamma_theory.0;
+            grad::heat_flux_ratio(g) * g * o.q_y_theory(p, y)
+        });
         Chart {
             title: title("Fig. 16: heat flux along the channel q_x"),
             x_label: "y/L".into(),
@@ -1013,11 +1051,12 @@ fn check(args: &Args) -> Result<(), InputError> {
 const PROGRAM: &str = "couette";
 
 /// Flags that describe the runs, which a resumed computation takes from its checkpoint.
-const FIXED_BY_CHECKPOINT: [&str; 12] = [
+const FIXED_BY_CHECKPOINT: [&str; 13] = [
     "n",
     "density",
     "v0",
     "sweep",
+    "same_strain",
     "mesh",
     "relax",
     "measure",
@@ -1047,6 +1086,8 @@ fn new_progress(args: &Args) -> Progress {
     Progress {
         plans: channels.iter().map(|c| plan_for(c, args)).collect(),
         channels,
+        sweep: args.sweep,
+        same_strain: args.same_strain,
         runs: args.runs,
         seed: args.seed,
         done: Vec::new(),
@@ -1090,10 +1131,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summary.input("density", c.density);
     summary.input("v0", c.v0);
     summary.input("t0", T0);
-    summary.input(
-        "sweep",
-        analyses.len() > progress.channels.iter().filter(|x| x.v0 == c.v0).count(),
-    );
+    summary.input("sweep", progress.sweep);
+    summary.input("same_strain", progress.same_strain);
     summary.input("mesh", c.mesh);
     summary.input("relax_tau", args.relax);
     summary.input("measure_tau", args.measure);
@@ -1129,9 +1168,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             args.out
                 .join(format!("n{}-v0-{}", a.channel.n, a.channel.v0))
         };
+        // the other systems at this state's wall speed, or at its strain with --same-strain
         let others: Vec<&Analysis> = analyses
             .iter()
-            .filter(|o| o.channel.v0 == a.channel.v0 && o.channel.n != a.channel.n)
+            .filter(|o| o.channel.n != a.channel.n)
+            .filter(|o| {
+                o.channel.v0 == a.channel.v0
+                    || (o.channel.epsilon() / a.channel.epsilon() - 1.0).abs() < 1e-9
+            })
             .collect();
         write_state(a, &others, &dir)?;
         println!(
