@@ -79,6 +79,10 @@ struct Args {
     /// A reduced run that finishes in seconds.
     #[arg(long)]
     quick: bool,
+    /// Merge the output folders of single runs into sweep.csv and the ξ(γ) chart instead of
+    /// running (comma separated; the workflow in workflows/couette-sweep does this).
+    #[arg(long, value_delimiter = ',', num_args = 1..)]
+    merge: Vec<PathBuf>,
     #[command(flatten)]
     saving: checkpoint::Flags,
 }
@@ -449,6 +453,12 @@ impl Analysis {
         }
     }
 
+    /// The temperature of the middle row(s).
+    fn t_middle(&self) -> f64 {
+        let m = self.t.len();
+        0.5 * (self.t[(m - 1) / 2].0 + self.t[m / 2].0)
+    }
+
     /// The theory's q_y (eq 115) at height y.
     fn q_y_theory(&self, p: &TemperatureProfile, y: f64) -> f64 {
         -grad::conductivity(self.gamma_theory.0, self.p_yy.0, p.temperature(y)) * p.slope(y)
@@ -617,6 +627,16 @@ fn summarize(s: &mut Summary, a: &Analysis) {
             },
         );
     }
+    let m = a.t.len();
+    s.result(
+        "T_middle",
+        Headline {
+            value: a.t_middle(),
+            stderr: Some(0.5 * (a.t[(m - 1) / 2].1 + a.t[m / 2].1)),
+            reference: a.theory.map(|p| p.t_max),
+            source: "T of the middle row(s); reference: the fitted T_max".into(),
+        },
+    );
     if let Some(lambda) = a.wall_layer {
         s.result(
             "wall_layer_length",
@@ -937,54 +957,81 @@ fn write_state(
     charts(a, others, dir)
 }
 
-/// The sweep's table and the chart of the non-linear stress law against Newton's.
-fn write_sweep(analyses: &[Analysis], dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
-    let rows: Vec<Vec<f64>> = analyses
-        .iter()
-        .map(|a| {
-            vec![
-                a.channel.n as f64,
-                a.channel.v0,
-                a.channel.epsilon(),
-                a.gamma_bulk.0,
-                a.gamma_bulk.1,
-                a.gamma_theory.0,
-                a.gamma_theory.1,
-                a.xi.0,
-                a.xi.1,
-                a.p_xy.0,
-                a.p_yy.0,
-                a.theory.map_or(f64::NAN, |p| p.t_max),
-                a.t[a.y.len() / 2].0,
-                a.stage.counters.collisions as f64,
-            ]
-        })
-        .collect();
-    write_csv(
-        dir,
-        "sweep.csv",
-        &[
-            "n",
-            "v0",
-            "epsilon",
-            "gamma_bulk",
-            "gamma_bulk_stderr",
-            "gamma_theory",
-            "gamma_theory_stderr",
-            "xi",
-            "xi_stderr",
-            "Pxy",
-            "Pyy",
-            "T_max",
-            "T_middle",
-            "collisions",
-        ],
-        &rows,
-    )?;
-    let top = analyses
-        .iter()
-        .map(|a| a.gamma_bulk.0)
-        .fold(grad::GAMMA_LIMIT, f64::max);
+/// The columns of `sweep.csv`, one row per state.
+const SWEEP_COLUMNS: [&str; 16] = [
+    "n",
+    "v0",
+    "epsilon",
+    "gamma_bulk",
+    "gamma_bulk_stderr",
+    "gamma_theory",
+    "gamma_theory_stderr",
+    "xi",
+    "xi_stderr",
+    "Pxy",
+    "Pyy",
+    "T_max",
+    "T_middle",
+    "collisions",
+    "gamma_bulk_ideal",
+    "gamma_bulk_ideal_stderr",
+];
+
+/// A state's row of `sweep.csv`.
+fn sweep_row(a: &Analysis) -> Vec<f64> {
+    vec![
+        a.channel.n as f64,
+        a.channel.v0,
+        a.channel.epsilon(),
+        a.gamma_bulk.0,
+        a.gamma_bulk.1,
+        a.gamma_theory.0,
+        a.gamma_theory.1,
+        a.xi.0,
+        a.xi.1,
+        a.p_xy.0,
+        a.p_yy.0,
+        a.theory.map_or(f64::NAN, |p| p.t_max),
+        a.t_middle(),
+        a.stage.counters.collisions as f64,
+        a.gamma_bulk_ideal.0,
+        a.gamma_bulk_ideal.1,
+    ]
+}
+
+/// The same row read back from the `summary.json` of a single run, as `--merge` does.
+fn sweep_row_from_summary(s: &serde_json::Value) -> Option<Vec<f64>> {
+    let r = &s["results"];
+    let value = |k: &str| r[k]["value"].as_f64().unwrap_or(f64::NAN);
+    let stderr = |k: &str| r[k]["stderr"].as_f64().unwrap_or(f64::NAN);
+    let input = |k: &str| s["inputs"][k].as_f64();
+    Some(vec![
+        input("n")?,
+        input("v0")?,
+        input("epsilon")?,
+        value("gamma_bulk"),
+        stderr("gamma_bulk"),
+        value("gamma_theory"),
+        stderr("gamma_theory"),
+        value("xi"),
+        stderr("xi"),
+        value("Pxy"),
+        value("Pyy"),
+        // the fit to the pooled profile is the reference of T_max
+        r["T_max"]["reference"].as_f64().unwrap_or(f64::NAN),
+        value("T_middle"),
+        s["run"]["collisions"].as_f64()?,
+        value("gamma_bulk_ideal"),
+        stderr("gamma_bulk_ideal"),
+    ])
+}
+
+/// The sweep's table, rows sorted by (N, v₀), and the chart of the non-linear stress law against
+/// Newton's.
+fn write_sweep(mut rows: Vec<Vec<f64>>, dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    rows.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    write_csv(dir, "sweep.csv", &SWEEP_COLUMNS, &rows)?;
+    let top = rows.iter().map(|r| r[3]).fold(grad::GAMMA_LIMIT, f64::max);
     let curve = |f: &dyn Fn(f64) -> f64, to: f64| {
         (0..=200)
             .map(|i| to * i as f64 / 200.0)
@@ -998,14 +1045,14 @@ fn write_sweep(analyses: &[Analysis], dir: &Path) -> Result<(), Box<dyn std::err
         ),
         Series::line("Newton: ξ = −γ (eq 117)", curve(&|g| -g, top)),
     ];
-    let mut ns: Vec<usize> = analyses.iter().map(|a| a.channel.n).collect();
+    let mut ns: Vec<f64> = rows.iter().map(|r| r[0]).collect();
     ns.dedup();
     for n in ns {
-        let of: Vec<&Analysis> = analyses.iter().filter(|a| a.channel.n == n).collect();
+        let of: Vec<&Vec<f64>> = rows.iter().filter(|r| r[0] == n).collect();
         series.push(Series::data(
             format!("measured, N = {n}"),
-            of.iter().map(|a| (a.gamma_bulk.0, a.xi.0)).collect(),
-            Some(of.iter().map(|a| a.xi.1).collect()),
+            of.iter().map(|r| (r[3], r[7])).collect(),
+            Some(of.iter().map(|r| r[8]).collect()),
         ));
     }
     Chart {
@@ -1094,8 +1141,45 @@ fn new_progress(args: &Args) -> Progress {
     }
 }
 
+/// `--merge`: the sweep from the output folders of single runs (`--n N --v0 V --seed S`), as a
+/// workflow on many machines produces them (workflows/couette-sweep).
+fn merge(dirs: &[PathBuf], out: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    let rows: Vec<Vec<f64>> = dirs
+        .iter()
+        .map(|dir| {
+            let refuse = |what: String| InputError::range("merge", dir.display(), what);
+            let text = std::fs::read_to_string(dir.join("summary.json"))
+                .map_err(|e| refuse(format!("a run's output folder ({e})")));
+            let s: serde_json::Value = exit_on_input_error(
+                serde_json::from_str(&exit_on_input_error(text))
+                    .map_err(|e| refuse(format!("a couette summary ({e})"))),
+            );
+            exit_on_input_error(
+                sweep_row_from_summary(&s).ok_or_else(|| refuse("a couette summary".into())),
+            )
+        })
+        .collect();
+    let count = rows.len();
+    write_sweep(rows, out)?;
+    let mut summary = Summary::default();
+    summary.input("merged_runs", count);
+    summary.run(
+        "note",
+        "merged from single runs; their costs are in their own summaries",
+    );
+    let path = summary.write(out)?;
+    println!(
+        "merged {count} runs; wrote {} and sweep.csv, xi_vs_gamma.png",
+        path.display()
+    );
+    Ok(())
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Args = parse_args();
+    if !args.merge.is_empty() {
+        return merge(&args.merge, &args.out);
+    }
     exit_on_input_error(check(&args));
     exit_on_input_error(checkpoint::refuse_fixed_flags::<Args>(
         args.saving.resume.is_some(),
@@ -1196,7 +1280,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     if analyses.len() > 1 {
-        write_sweep(&analyses, &args.out)?;
+        write_sweep(analyses.iter().map(sweep_row).collect(), &args.out)?;
     }
     let path = summary.write(&args.out)?;
     println!(
