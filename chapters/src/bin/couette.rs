@@ -1020,7 +1020,7 @@ fn sweep_row_from_summary(s: &serde_json::Value) -> Option<Vec<f64>> {
         // the fit to the pooled profile is the reference of T_max
         r["T_max"]["reference"].as_f64().unwrap_or(f64::NAN),
         value("T_middle"),
-        s["run"]["collisions"].as_f64()?,
+        s["run"]["state_collisions"].as_f64()?,
         value("gamma_bulk_ideal"),
         stderr("gamma_bulk_ideal"),
     ])
@@ -1237,6 +1237,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summary.run("wall_seconds", wall);
     summary.run("cpu_seconds", cpu);
     summary.run("collisions_per_second", total.collisions as f64 / cpu);
+    summary.run("state_collisions", main.stage.counters.collisions);
     summary.run("collisions_per_block", plans[0].per_block);
     summary.run("relaxation_collisions", plans[0].relax);
     summary.run("tau", c.tau());
