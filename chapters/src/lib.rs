@@ -41,3 +41,37 @@ pub fn given_on_command_line<A: clap::CommandFactory>(id: &str) -> bool {
         .and_then(|m| m.value_source(id))
         .is_some_and(|s| s == clap::parser::ValueSource::CommandLine)
 }
+
+/// The book's pages as doc comments, so that their Rust examples compile and run with the tests
+/// (`cargo test --doc -p chapters`) and the text cannot drift from the code. Blocks tagged
+/// `rust,ignore` (code pulled from the sources with `{{#include}}`), `text` and `sh` are not run.
+#[cfg(doctest)]
+mod book {
+    macro_rules! pages {
+        ($($page:ident => $file:literal),* $(,)?) => {
+            $(
+                #[doc = include_str!(concat!("../../book/src/", $file))]
+                struct $page;
+            )*
+        };
+    }
+    pages!(
+        Introduction => "introduction.md",
+        Engine => "engine.md",
+        Measurements => "measurements.md",
+        Bench => "bench.md",
+        Speed => "speed.md",
+        TwoBalls => "two-balls.md",
+        HardRods => "hard-rods.md",
+        Bouncer => "bouncer.md",
+        HardDisks => "hard-disks.md",
+        EosResults => "eos-results.md",
+        Maxwellization => "maxwellization.md",
+        KineticProblems => "kinetic-problems.md",
+        IonElectron => "ion-electron.md",
+        ThermalSlip => "thermal-slip.md",
+        Conduction => "conduction.md",
+        Convection => "convection.md",
+        Couette => "couette.md",
+    );
+}
