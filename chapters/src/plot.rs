@@ -128,6 +128,13 @@ pub trait Figure {
         self.draw(SVGBackend::new(&svg, size).into_drawing_area())?;
         Ok(())
     }
+
+    /// The figure drawn inline in a Rust notebook (plotters' evcxr support): evcxr displays the
+    /// value of a cell's last expression.
+    fn inline(&self) -> plotters::evcxr::SVGWrapper {
+        register_fonts();
+        plotters::evcxr::evcxr_figure(self.size(), |root| self.draw(root))
+    }
 }
 
 impl Chart {
