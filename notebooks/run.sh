@@ -22,6 +22,7 @@ export PATH="$venv/bin:$PATH"
 if ! jupyter kernelspec list 2>/dev/null | grep -q '^ *rust '; then
   evcxr_jupyter --install > /dev/null
 fi
+mkdir -p "$root/target/evcxr" # the persistent build folder of evcxr.toml
 cd "$here"
 python3 - <<'PY'
 import glob, json, sys
