@@ -1031,34 +1031,33 @@ fn sweep_row_from_summary(s: &serde_json::Value) -> Option<Vec<f64>> {
 fn write_sweep(mut rows: Vec<Vec<f64>>, dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
     rows.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     write_csv(dir, "sweep.csv", &SWEEP_COLUMNS, &rows)?;
-    let top = rows.iter().map(|r| r[3]).fold(grad::GAMMA_LIMIT, f64::max);
-    let curve = |f: &dyn Fn(f64) -> f64, to: f64| {
-        (0..=200)
-            .map(|i| to * i as f64 / 200.0)
-            .map(|g| (g, f(g)))
-            .collect()
-    };
+    // ξ against Newton's −γ: the ratio −ξ/γ is 1 for Newton and falls as eq 110 says
+    let top = 1.1 * rows.iter().map(|r| r[3]).fold(0.0, f64::max);
+    let curve = (1..=200)
+        .map(|i| top * i as f64 / 200.0)
+        .filter(|&g| g < grad::GAMMA_LIMIT)
+        .map(|g| (g, -grad::stress_ratio(g) / g))
+        .collect();
     let mut series = vec![
-        Series::line(
-            "eq 110 (Grad, uniform strain)",
-            curve(&grad::stress_ratio, grad::GAMMA_LIMIT),
-        ),
-        Series::line("Newton: ξ = −γ (eq 117)", curve(&|g| -g, top)),
+        Series::line("eq 110 (Grad, uniform strain)", curve),
+        Series::line("Newton: ξ = −γ (eq 117)", vec![(0.0, 1.0), (top, 1.0)]),
     ];
     let mut ns: Vec<f64> = rows.iter().map(|r| r[0]).collect();
     ns.dedup();
     for n in ns {
         let of: Vec<&Vec<f64>> = rows.iter().filter(|r| r[0] == n).collect();
-        series.push(Series::data(
-            format!("measured, N = {n}"),
-            of.iter().map(|r| (r[3], r[7])).collect(),
-            Some(of.iter().map(|r| r[8]).collect()),
-        ));
+        for (label, g) in [("τ at the measured p", 3), ("τ at nT", 14)] {
+            series.push(Series::data(
+                format!("measured, N = {n}, {label}"),
+                of.iter().map(|r| (r[g], -r[7] / r[g])).collect(),
+                Some(of.iter().map(|r| r[8] / r[g]).collect()),
+            ));
+        }
     }
     Chart {
-        title: "Stress ratio ξ = P_xy/P_yy against the bulk strain γ, v₀ = 0.25 … 128".into(),
-        x_label: "γ = τ v_x' (bulk)".into(),
-        y_label: "ξ = P_xy/P_yy".into(),
+        title: "Stress ratio against Newton's law, v₀ = 0.25 … 128".into(),
+        x_label: "bulk strain γ = τ v_x'".into(),
+        y_label: "−ξ/γ = −P_xy/(γ P_yy)".into(),
         series,
     }
     .write(dir, "xi_vs_gamma")?;
