@@ -120,6 +120,36 @@ fn a_sweep_writes_the_stress_law_and_bad_input_is_refused() {
 }
 
 #[test]
+fn same_strain_runs_the_second_system_at_the_first_ones_epsilon() {
+    let bin = env!("CARGO_BIN_EXE_couette");
+    let dir = tempfile::tempdir().unwrap();
+    let args = [
+        "--n",
+        "400,1600",
+        "--same-strain",
+        "--runs",
+        "1",
+        "--blocks",
+        "4",
+    ];
+    quick(bin, &args, dir.path());
+    // ε = (v₀/2)/√(ρ_A N) is the same at v₀ = 1.4, N = 400 and v₀ = 2.8, N = 1600
+    assert!(
+        dir.path()
+            .join("n1600-v0-2.8")
+            .join("profiles.csv")
+            .exists()
+    );
+    // the first system's figures carry the second's profile beside its own
+    assert!(dir.path().join("temperature_gradient.svg").exists());
+    let svg = std::fs::read_to_string(dir.path().join("temperature_gradient.svg")).unwrap();
+    assert!(
+        svg.contains("N = 1600, v₀ = 2.800"),
+        "the second system is in Fig. 14"
+    );
+}
+
+#[test]
 fn a_saved_couette_run_resumes_bit_for_bit() {
     let bin = env!("CARGO_BIN_EXE_couette");
     let dir = tempfile::tempdir().unwrap();

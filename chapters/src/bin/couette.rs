@@ -1120,11 +1120,17 @@ fn new_progress(args: &Args) -> Progress {
     }
     let mut channels = Vec::new();
     for &n in &args.n {
+        // ε (eq 108) goes as v₀/√N
+        let scale = if args.same_strain {
+            (n as f64 / args.n[0] as f64).sqrt()
+        } else {
+            1.0
+        };
         for &v0 in &v0s {
             channels.push(exit_on_input_error(Channel::new(
                 n,
                 args.density,
-                v0,
+                scale * v0,
                 args.mesh,
             )));
         }
