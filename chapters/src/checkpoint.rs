@@ -130,6 +130,31 @@ pub struct Flags {
     pub resume: Option<PathBuf>,
 }
 
+impl Flags {
+    /// Starts a binary's checkpointed computation: with `--resume`, refuses the run-fixing flags
+    /// `fixed` of the command line `A` (one line and exit code 2, as any input error); installs
+    /// the Ctrl-C session of `program`, whose fallback file goes to `out`; and returns it with the
+    /// saved context and runs when resuming, or `None` for a fresh start.
+    pub fn start<A: clap::CommandFactory, C: DeserializeOwned, R: Resumable>(
+        &self,
+        program: &'static str,
+        out: &Path,
+        fixed: &[&str],
+    ) -> (Session, Option<(C, Vec<R>)>) {
+        crate::exit_on_input_error(refuse_fixed_flags::<A>(
+            self.resume.is_some(),
+            fixed,
+            "--out and --checkpoint",
+        ));
+        let session = Session::new(program, self.checkpoint.clone(), out);
+        let saved = self
+            .resume
+            .as_ref()
+            .map(|file| crate::exit_on_input_error(session.resume(file)));
+        (session, saved)
+    }
+}
+
 /// With `--resume`, the flags that describe the run (`fixed`, by clap id) come from the checkpoint:
 /// giving one on the command line is a contradiction, named with what may be given (`allowed`).
 pub fn refuse_fixed_flags<A: clap::CommandFactory>(

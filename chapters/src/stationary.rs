@@ -138,3 +138,63 @@ impl Resumable for MeshRun {
         )
     }
 }
+
+/// One stage of a stationary study, pooled over its initial conditions: every block, the summed
+/// event counters and CPU seconds.
+#[derive(Serialize, Deserialize)]
+pub struct Stage {
+    /// The blocks of every run, run after run.
+    pub blocks: Vec<Block>,
+    /// Events of every run, relaxation included.
+    pub counters: engine::Counters,
+    /// CPU seconds of every run.
+    pub seconds: f64,
+}
+
+impl Stage {
+    /// Pools finished runs.
+    pub fn pool(runs: &[MeshRun]) -> Self {
+        Stage {
+            blocks: runs.iter().flat_map(|r| r.blocks().to_vec()).collect(),
+            counters: runs
+                .iter()
+                .fold(engine::Counters::default(), |a, r| a + r.sim.counters()),
+            seconds: runs.iter().map(|r| r.seconds).sum(),
+        }
+    }
+}
+
+/// Checks the flags that schedule a stationary study: `runs` initial conditions of `blocks` blocks
+/// each, relaxing for `relax` and measuring for `measure` relaxation times, or for `collisions`.
+pub fn check_schedule(
+    runs: usize,
+    blocks: usize,
+    relax: f64,
+    measure: f64,
+    collisions: Option<u64>,
+) -> Result<(), InputError> {
+    if !(1..=256).contains(&runs) {
+        return Err(InputError::range("runs", runs, "1 … 256"));
+    }
+    if !(2..=1000).contains(&blocks) {
+        return Err(InputError::range("blocks", blocks, "2 … 1000"));
+    }
+    if !(0.0..=1e4).contains(&relax) {
+        return Err(InputError::range(
+            "relax",
+            relax,
+            "0 … 10000 relaxation times",
+        ));
+    }
+    if !(measure > 0.0 && measure <= 1e5) {
+        return Err(InputError::range(
+            "measure",
+            measure,
+            "0 < x ≤ 100000 relaxation times",
+        ));
+    }
+    if collisions == Some(0) {
+        return Err(InputError::range("collisions", 0, "≥ 1"));
+    }
+    Ok(())
+}

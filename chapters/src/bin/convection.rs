@@ -13,7 +13,7 @@
 //! the roll); `--onset` sweeps Ra at fixed Fr with three initial conditions per point, classifies each
 //! run by the notes' sign-change rule and fits C² against Ra for Ra_c (eq 96).
 
-use chapters::checkpoint::{self, Resumable, Session};
+use chapters::checkpoint::{self, Resumable};
 use chapters::fields::{FieldMap, cell_means};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
@@ -943,20 +943,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             format!("≥ 4 cycles = {}", 4 * args.cycle),
         )));
     }
-    exit_on_input_error(checkpoint::refuse_fixed_flags::<Args>(
-        args.saving.resume.is_some(),
-        &FIXED_BY_CHECKPOINT,
-        "--out and --checkpoint",
-    ));
-    let session = Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out);
-    let (context, runs) = match &args.saving.resume {
-        Some(file) => exit_on_input_error(session.resume::<Context, Run>(file)),
-        None => {
-            let context = new_context(&args, base);
-            let runs = context.runs(args.seed);
-            (context, runs)
-        }
-    };
+    let (session, saved) =
+        args.saving
+            .start::<Args, Context, Run>(PROGRAM, &args.out, &FIXED_BY_CHECKPOINT);
+    let (context, runs) = saved.unwrap_or_else(|| {
+        let context = new_context(&args, base);
+        let runs = context.runs(args.seed);
+        (context, runs)
+    });
     if !args.onset && !args.map && args.saving.resume.is_none() {
         let b = context.base;
         println!(

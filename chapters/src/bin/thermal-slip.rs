@@ -18,7 +18,9 @@ use chapters::checkpoint::{self, CheckpointError, Session};
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::stationary::{MeshRun, collisions_in, over, thermal_relaxation_time};
+use chapters::stationary::{
+    MeshRun, Stage, check_schedule, collisions_in, over, thermal_relaxation_time,
+};
 use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::mesh::Block;
@@ -177,14 +179,6 @@ struct Plan {
     per_block_b: u64,
 }
 
-/// One stage's measurement, pooled over its initial conditions.
-#[derive(Serialize, Deserialize)]
-struct Stage {
-    blocks: Vec<Block>,
-    counters: Counters,
-    seconds: f64,
-}
-
 /// One initial condition of stage [A] (`sides` = None, periodic sides) or [B] (side walls at the
 /// profile `sides`).
 fn stage_run(system: &System, sides: Option<&[f64]>, plan: Plan, seed: u64) -> MeshRun {
@@ -246,13 +240,7 @@ impl Progress {
                     .collect()
             });
             let runs = session.run(&self, runs)?;
-            self.done.push(Stage {
-                blocks: runs.iter().flat_map(|r| r.blocks().to_vec()).collect(),
-                counters: runs
-                    .iter()
-                    .fold(Counters::default(), |a, r| a + r.sim.counters()),
-                seconds: runs.iter().map(|r| r.seconds).sum(),
-            });
+            self.done.push(Stage::pool(&runs));
         }
         Ok(self)
     }
@@ -496,30 +484,13 @@ fn summarize(s: &mut Summary, o: &Outcome, suffix: &str) {
 }
 
 fn check(args: &Args) -> Result<(), InputError> {
-    if !(1..=256).contains(&args.runs) {
-        return Err(InputError::range("runs", args.runs, "1 … 256"));
-    }
-    if !(2..=1000).contains(&args.blocks) {
-        return Err(InputError::range("blocks", args.blocks, "2 … 1000"));
-    }
-    if !(0.0..=1e4).contains(&args.relax) {
-        return Err(InputError::range(
-            "relax",
-            args.relax,
-            "0 … 10000 relaxation times",
-        ));
-    }
-    if !(args.measure > 0.0 && args.measure <= 1e5) {
-        return Err(InputError::range(
-            "measure",
-            args.measure,
-            "0 < x ≤ 100000 relaxation times",
-        ));
-    }
-    if args.collisions == Some(0) {
-        return Err(InputError::range("collisions", 0, "≥ 1"));
-    }
-    Ok(())
+    check_schedule(
+        args.runs,
+        args.blocks,
+        args.relax,
+        args.measure,
+        args.collisions,
+    )
 }
 
 const PROGRAM: &str = "thermal-slip";
@@ -566,17 +537,11 @@ fn new_progress(args: &Args) -> Progress {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Args = parse_args();
     exit_on_input_error(check(&args));
-    exit_on_input_error(checkpoint::refuse_fixed_flags::<Args>(
-        args.saving.resume.is_some(),
-        &FIXED_BY_CHECKPOINT,
-        "--out and --checkpoint",
-    ));
-    let session = Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out);
-    let (progress, pending) = match &args.saving.resume {
-        Some(file) => {
-            let (p, runs): (Progress, Vec<MeshRun>) = exit_on_input_error(session.resume(file));
-            (p, Some(runs))
-        }
+    let (session, saved) =
+        args.saving
+            .start::<Args, Progress, MeshRun>(PROGRAM, &args.out, &FIXED_BY_CHECKPOINT);
+    let (progress, pending) = match saved {
+        Some((p, runs)) => (p, Some(runs)),
         None => (new_progress(&args), None),
     };
     let clock = Instant::now();
