@@ -98,16 +98,35 @@ fn a_sweep_writes_the_stress_law_and_bad_input_is_refused() {
     );
     assert!(dir.path().join("xi_vs_gamma.png").exists());
     assert!(dir.path().join("n400-v0-128").join("profiles.csv").exists());
-    // the same table merged from the folders of single runs (the workflow's last step)
+    // a row merged from a single run's folder (the workflow's last step): here the main state's
+    let single = dir.path().join("single");
+    std::fs::create_dir(&single).unwrap();
+    std::fs::copy(dir.path().join("summary.json"), single.join("summary.json")).unwrap();
     let merged = dir.path().join("merged");
-    let main = dir.path().to_str().unwrap().to_string();
-    let o = common::run(bin, &["--merge", &main, "--out", merged.to_str().unwrap()]);
+    let o = common::run(
+        bin,
+        &[
+            "--merge",
+            single.to_str().unwrap(),
+            "--out",
+            merged.to_str().unwrap(),
+        ],
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let one = std::fs::read_to_string(merged.join("sweep.csv")).unwrap();
     assert_eq!(one.lines().count(), 2, "a header and the main state");
     assert!(
         text.contains(one.lines().nth(1).unwrap()),
         "the main state's row, bit for bit"
+    );
+    // a whole sweep's folder contributes its table
+    let main = dir.path().to_str().unwrap().to_string();
+    let again = dir.path().join("again");
+    let o = common::run(bin, &["--merge", &main, "--out", again.to_str().unwrap()]);
+    assert!(o.status.success());
+    assert_eq!(
+        std::fs::read_to_string(again.join("sweep.csv")).unwrap(),
+        text
     );
     assert_refused(bin, &["--merge", "/no/such/run"], "merge");
     assert_refused(bin, &["--v0", "0"], "v0");

@@ -1118,34 +1118,44 @@ fn new_progress(args: &Args) -> Progress {
 }
 
 /// `--merge`: the sweep from the output folders of single runs (`--n N --v0 V --seed S`), as a
-/// workflow on many machines produces them (workflows/couette-sweep).
+/// workflow on many machines produces them (workflows/couette-sweep), or of whole sweeps (a folder
+/// with a `sweep.csv` contributes its rows), so that series at several N go into one table.
 fn merge(dirs: &[PathBuf], out: &Path) -> Result<(), Box<dyn std::error::Error>> {
-    let rows: Vec<Vec<f64>> = dirs
-        .iter()
-        .map(|dir| {
-            let refuse = |what: String| InputError::range("merge", dir.display(), what);
-            let text = std::fs::read_to_string(dir.join("summary.json"))
-                .map_err(|e| refuse(format!("a run's output folder ({e})")));
-            let s: serde_json::Value = exit_on_input_error(
-                serde_json::from_str(&exit_on_input_error(text))
-                    .map_err(|e| refuse(format!("a couette summary ({e})"))),
-            );
-            exit_on_input_error(
-                sweep_row_from_summary(&s).ok_or_else(|| refuse("a couette summary".into())),
-            )
-        })
-        .collect();
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    for dir in dirs {
+        let refuse = |what: String| InputError::range("merge", dir.display(), what);
+        if let Ok(table) = std::fs::read_to_string(dir.join("sweep.csv")) {
+            for line in table.lines().skip(1) {
+                let row: Result<Vec<f64>, _> = line.split(',').map(str::parse).collect();
+                rows.push(exit_on_input_error(
+                    row.map_err(|e| refuse(format!("a sweep.csv of numbers ({e})"))),
+                ));
+            }
+            continue;
+        }
+        let text = std::fs::read_to_string(dir.join("summary.json"))
+            .map_err(|e| refuse(format!("a run's output folder ({e})")));
+        let s: serde_json::Value = exit_on_input_error(
+            serde_json::from_str(&exit_on_input_error(text))
+                .map_err(|e| refuse(format!("a couette summary ({e})"))),
+        );
+        rows.push(exit_on_input_error(
+            sweep_row_from_summary(&s).ok_or_else(|| refuse("a couette summary".into())),
+        ));
+    }
     let count = rows.len();
     write_sweep(rows, out)?;
     let mut summary = Summary::default();
-    summary.input("merged_runs", count);
+    summary.input("merged_states", count);
+    summary.input("merged_folders", dirs.len());
     summary.run(
         "note",
         "merged from single runs; their costs are in their own summaries",
     );
     let path = summary.write(out)?;
     println!(
-        "merged {count} runs; wrote {} and sweep.csv, xi_vs_gamma.png",
+        "merged {count} states from {} folders; wrote {} and sweep.csv, xi_vs_gamma.png",
+        dirs.len(),
         path.display()
     );
     Ok(())
