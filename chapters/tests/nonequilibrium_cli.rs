@@ -200,6 +200,8 @@ fn a_resumed_conduction_run_is_bit_for_bit_the_uninterrupted_one() {
     }
     assert_refused(bin, &["--resume", &ckpt, "--ct", "0.3"], "--ct");
     assert_refused(bin, &["--sweep", "ct", "--checkpoint", &ckpt], "checkpoint");
+    assert_refused(bin, &["--merge", "/no/such/run"], "--sweep");
+    assert_refused(bin, &["--sweep", "ct", "--merge", "/no/such/run"], "merge");
 }
 
 #[test]

@@ -32,7 +32,7 @@ use rand::SeedableRng;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -94,6 +94,10 @@ struct Args {
     /// N 100, 300, 900, 1521, 2500].
     #[arg(long, value_delimiter = ',')]
     values: Vec<f64>,
+    /// With --sweep: merge the output folders of sweeps (each a sweep.csv, for example one-value
+    /// sweeps run by workflows/conduction-series) into one table and chart instead of running.
+    #[arg(long, value_delimiter = ',', num_args = 1..)]
+    merge: Vec<PathBuf>,
     /// Seed of the first initial condition (the others follow it).
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -1133,6 +1137,66 @@ fn run_facts(s: &mut Summary, outcomes: &[&Outcome]) {
     s.run("note", "collisions, seconds and rates cover relaxation and measurement of every initial condition; one core per run");
 }
 
+/// The columns of `sweep.csv`, one row per state.
+const SWEEP_COLUMNS: [&str; 22] = [
+    "n",
+    "density",
+    "fr",
+    "ct",
+    "ct_star",
+    "ct_star_stderr",
+    "fr_star",
+    "fr_star_stderr",
+    "dT_ratio",
+    "dT_ratio_stderr",
+    "k_sim",
+    "k_sim_stderr",
+    "k_theo",
+    "k_theo_stderr",
+    "k_ratio",
+    "k_ratio_stderr",
+    "k_ratio_bulk",
+    "k_ratio_bulk_stderr",
+    "collisions",
+    "cpu_seconds",
+    "flow_chi2",
+    "flow_chi2_at_rest",
+];
+
+/// A state's row of `sweep.csv`.
+fn sweep_row(o: &Outcome) -> Vec<f64> {
+    let (kr, dtr, cts, frs) = (o.k_ratio(), o.dt_ratio(), o.ct_star(), o.fr_star());
+    let (ks, kt, rb) = (
+        o.get(|m| m.k_sim),
+        o.get(|m| m.k_theo),
+        o.get(|m| m.ratio_bulk),
+    );
+    vec![
+        o.state.n as f64,
+        o.state.density,
+        o.state.fr,
+        o.state.ct,
+        cts.0,
+        cts.1,
+        frs.0,
+        frs.1,
+        dtr.0,
+        dtr.1,
+        ks.0,
+        ks.1,
+        kt.0,
+        kt.1,
+        kr.0,
+        kr.1,
+        rb.0,
+        rb.1,
+        o.collisions() as f64,
+        o.seconds(),
+        o.flow_chi2(),
+        o.flow_chi2_at_rest(),
+    ]
+}
+
 fn write_sweep(
     sweep: Sweep,
     outcomes: &[Outcome],
@@ -1140,80 +1204,113 @@ fn write_sweep(
     plan0: Plan,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let dir = &args.out;
-    let rows: Vec<Vec<f64>> = outcomes
-        .iter()
-        .map(|o| {
-            let (kr, dtr, cts, frs) = (o.k_ratio(), o.dt_ratio(), o.ct_star(), o.fr_star());
-            let (ks, kt, rb) = (
-                o.get(|m| m.k_sim),
-                o.get(|m| m.k_theo),
-                o.get(|m| m.ratio_bulk),
+    let mut rows: Vec<Vec<f64>> = outcomes.iter().map(sweep_row).collect();
+    let k_ratio = write_sweep_table(sweep, &mut rows, dir)?;
+    let mut summary = Summary::default();
+    inputs(&mut summary, args, &outcomes[0].state, plan0);
+    summary.input("sweep", format!("{sweep:?}").to_lowercase());
+    summary.input(
+        "values",
+        rows.iter()
+            .map(|r| r[[3, 1, 0][sweep as usize]])
+            .collect::<Vec<f64>>(),
+    );
+    let refs: Vec<&Outcome> = outcomes.iter().collect();
+    run_facts(&mut summary, &refs);
+    summary.result("k_ratio", k_ratio);
+    summary.write(dir)?;
+    println!(
+        "conduction sweep over {}:",
+        format!("{sweep:?}").to_lowercase()
+    );
+    for r in &rows {
+        println!(
+            "  N = {:5}  ρ̄_A = {:.2}  Fr = {:.3}  C_t = {:.2}: C_t* = {:.3}, ΔT*/ΔT = {:.4} ± {:.4}, k_sim/k_theo = {:.4} ± {:.4} (bulk {:.4} ± {:.4}), flow χ² = {:.2}{}  [{:.0} s]",
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            r[4],
+            r[8],
+            r[9],
+            r[14],
+            r[15],
+            r[16],
+            r[17],
+            r[20],
+            if convects(r) { " (convects)" } else { "" },
+            r[19]
+        );
+    }
+    println!("wrote {}", dir.join("sweep.csv").display());
+    Ok(())
+}
+
+/// Whether a state's mean flow shows convection: flow χ² above twice its value at rest.
+fn convects(row: &[f64]) -> bool {
+    row[20] > 2.0 * row[21]
+}
+
+/// `--merge` with `--sweep`: the table and chart of sweeps run apart (workflows/conduction-series).
+fn merge(sweep: Sweep, dirs: &[PathBuf], out: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    for dir in dirs {
+        let refuse = |what: String| InputError::range("merge", dir.display(), what);
+        let table = exit_on_input_error(
+            std::fs::read_to_string(dir.join("sweep.csv"))
+                .map_err(|e| refuse(format!("a conduction sweep's folder ({e})"))),
+        );
+        for line in table.lines().skip(1) {
+            let row: Result<Vec<f64>, _> = line.split(',').map(str::parse).collect();
+            let row = exit_on_input_error(
+                row.map_err(|e| refuse(format!("a sweep.csv of numbers ({e})"))),
             );
-            vec![
-                o.state.n as f64,
-                o.state.density,
-                o.state.fr,
-                o.state.ct,
-                cts.0,
-                cts.1,
-                frs.0,
-                frs.1,
-                dtr.0,
-                dtr.1,
-                ks.0,
-                ks.1,
-                kt.0,
-                kt.1,
-                kr.0,
-                kr.1,
-                rb.0,
-                rb.1,
-                o.collisions() as f64,
-                o.seconds(),
-                o.flow_chi2(),
-            ]
-        })
-        .collect();
-    write_csv(
-        dir,
-        "sweep.csv",
-        &[
-            "n",
-            "density",
-            "fr",
-            "ct",
-            "ct_star",
-            "ct_star_stderr",
-            "fr_star",
-            "fr_star_stderr",
-            "dT_ratio",
-            "dT_ratio_stderr",
-            "k_sim",
-            "k_sim_stderr",
-            "k_theo",
-            "k_theo_stderr",
-            "k_ratio",
-            "k_ratio_stderr",
-            "k_ratio_bulk",
-            "k_ratio_bulk_stderr",
-            "collisions",
-            "cpu_seconds",
-            "flow_chi2",
-        ],
-        &rows,
-    )?;
+            if row.len() != SWEEP_COLUMNS.len() {
+                exit_on_input_error::<(), _>(Err(refuse(format!(
+                    "a sweep.csv of {} columns",
+                    SWEEP_COLUMNS.len()
+                ))));
+            }
+            rows.push(row);
+        }
+    }
+    let k_ratio = write_sweep_table(sweep, &mut rows, out)?;
+    let mut summary = Summary::default();
+    summary.input("sweep", format!("{sweep:?}").to_lowercase());
+    summary.input("merged_states", rows.len());
+    summary.input("merged_folders", dirs.len());
+    summary.result("k_ratio", k_ratio);
+    summary.run(
+        "note",
+        "merged from sweeps run apart; their costs are in their own summaries",
+    );
+    let path = summary.write(out)?;
+    println!(
+        "merged {} states from {} folders; wrote {} and sweep.csv",
+        rows.len(),
+        dirs.len(),
+        path.display()
+    );
+    Ok(())
+}
+
+/// Writes `sweep.csv` (rows sorted along the sweep) and the sweep's chart into `dir`, and returns
+/// the sweep's headline: the weighted mean ratio over the states without convection.
+fn write_sweep_table(
+    sweep: Sweep,
+    rows: &mut [Vec<f64>],
+    dir: &Path,
+) -> Result<Headline, Box<dyn std::error::Error>> {
+    let along = [3, 1, 0][sweep as usize];
+    rows.sort_by(|a, b| a[along].total_cmp(&b[along]));
+    write_csv(dir, "sweep.csv", &SWEEP_COLUMNS, rows)?;
     let (x, x_label, name) = match sweep {
         Sweep::Ct => (4, "C_t* = ΔT*/T*_b", "ratio_vs_ct"),
         Sweep::Density => (1, "ρ̄_A", "ratio_vs_density"),
         Sweep::N => (0, "N", "ratio_vs_n"),
     };
-    // states whose mean flow shows convection (flow χ², column 20, above twice its value at rest)
-    // are drawn apart and left out of the headline
-    let convects: Vec<bool> = outcomes
-        .iter()
-        .zip(&rows)
-        .map(|(o, r)| r[20] > 2.0 * o.flow_chi2_at_rest())
-        .collect();
+    // states whose mean flow shows convection are drawn apart and left out of the headline
+    let convects: Vec<bool> = rows.iter().map(|r| convects(r)).collect();
     let pick = |conv: bool| {
         rows.iter()
             .zip(&convects)
@@ -1269,61 +1366,22 @@ fn write_sweep(
     }
     let columns = charts.len();
     Panels { charts, columns }.write(dir, name)?;
-    let mut summary = Summary::default();
-    inputs(&mut summary, args, &outcomes[0].state, plan0);
-    summary.input("sweep", format!("{sweep:?}").to_lowercase());
-    summary.input(
-        "values",
-        rows.iter()
-            .map(|r| r[[3, 1, 0][sweep as usize]])
-            .collect::<Vec<f64>>(),
-    );
-    let refs: Vec<&Outcome> = outcomes.iter().collect();
-    run_facts(&mut summary, &refs);
     // the headline of a sweep: the mean ratio over its conducting points (weights 1/stderr²),
     // leaving out the states whose mean flow shows convection
-    let (w, wx) = convects
-        .iter()
-        .zip(&rows)
-        .filter(|(c, _)| !**c)
-        .fold((0.0, 0.0), |a, (_, r)| {
-            let w = 1.0 / (r[15] * r[15]);
-            (a.0 + w, a.1 + w * r[14])
-        });
-    summary.result(
-        "k_ratio",
-        headline(
-            (wx / w, (1.0 / w).sqrt()),
-            Some(1.044),
-            "k_sim/k_theo, weighted mean over the sweep's points without convection (flow χ² ≤ twice its value at rest); notes §4.4: 1.044 ± 0.004 at ρ̄_A = 0.2",
-        ),
-    );
-    summary.write(dir)?;
-    println!(
-        "conduction sweep over {}:",
-        format!("{sweep:?}").to_lowercase()
-    );
-    for (k, (o, r)) in outcomes.iter().zip(&rows).enumerate() {
-        println!(
-            "  N = {:5}  ρ̄_A = {:.2}  Fr = {:.3}  C_t = {:.2}: C_t* = {:.3}, ΔT*/ΔT = {:.4} ± {:.4}, k_sim/k_theo = {:.4} ± {:.4} (bulk {:.4} ± {:.4}), flow χ² = {:.2}{}  [{:.0} s]",
-            o.state.n,
-            o.state.density,
-            o.state.fr,
-            o.state.ct,
-            r[4],
-            r[8],
-            r[9],
-            r[14],
-            r[15],
-            r[16],
-            r[17],
-            r[20],
-            if convects[k] { " (convects)" } else { "" },
-            r[19]
-        );
-    }
-    println!("wrote {}", dir.join("sweep.csv").display());
-    Ok(())
+    let (w, wx) =
+        convects
+            .iter()
+            .zip(rows.iter())
+            .filter(|(c, _)| !**c)
+            .fold((0.0, 0.0), |a, (_, r)| {
+                let w = 1.0 / (r[15] * r[15]);
+                (a.0 + w, a.1 + w * r[14])
+            });
+    Ok(headline(
+        (wx / w, (1.0 / w).sqrt()),
+        Some(1.044),
+        "k_sim/k_theo, weighted mean over the sweep's points without convection (flow χ² ≤ twice its value at rest); notes §4.4: 1.044 ± 0.004 at ρ̄_A = 0.2",
+    ))
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -1343,6 +1401,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             s
         }
     };
+    if !args.merge.is_empty() {
+        let sweep = exit_on_input_error(args.sweep.ok_or_else(|| {
+            InputError::Contradiction(
+                "--merge needs --sweep ct|density|n, the series the folders hold".into(),
+            )
+        }));
+        return merge(sweep, &args.merge, &args.out);
+    }
     match args.sweep {
         None => {
             let (o, plan) = checkpointed_study(base, &args);
