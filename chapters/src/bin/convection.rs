@@ -55,7 +55,8 @@ struct Args {
     #[arg(long, conflicts_with = "onset")]
     map: bool,
     /// Merge the output folders of single runs into the (Ra, Fr) map instead of running
-    /// (comma separated; the workflow in workflows/convection-map does this).
+    /// (comma separated; the workflow in workflows/convection-map does this); with --onset, the
+    /// onset study from such runs at one Fr.
     #[arg(long, value_delimiter = ',', num_args = 1..)]
     merge: Vec<PathBuf>,
     /// Collisions of relaxation per run [default: 10 000 000; 500 000 with --quick].
@@ -450,6 +451,15 @@ fn figure12(runs: &[Run], args: &Args) -> Result<(), Box<dyn std::error::Error>>
             headline(r.c2(), None, None, "⟨C²⟩ over the cycles"),
         );
         summary.result(
+            &format!("rms_ra{}", r.state.ra),
+            headline(
+                r.rms(),
+                None,
+                None,
+                "r.m.s. fluctuation of C about its mean",
+            ),
+        );
+        summary.result(
             &format!("kept_sign_ra{}", r.state.ra),
             headline(
                 f64::from(u8::from(r.convective())),
@@ -552,6 +562,26 @@ fn onset_ras(args: &Args) -> Vec<f64> {
     }
 }
 
+/// What one run gives the onset study: its Ra, ⟨C²⟩, rms(C), and whether C kept its sign.
+#[derive(Clone, Copy, Debug)]
+struct OnsetRun {
+    ra: f64,
+    c2: f64,
+    rms: f64,
+    convective: bool,
+}
+
+impl OnsetRun {
+    fn of(r: &Run) -> Self {
+        OnsetRun {
+            ra: r.state.ra,
+            c2: r.c2(),
+            rms: r.rms(),
+            convective: r.convective(),
+        }
+    }
+}
+
 fn onset(
     c: &Context,
     runs: &[Run],
@@ -560,14 +590,81 @@ fn onset(
 ) -> Result<(), Box<dyn std::error::Error>> {
     let (base, ras) = (c.base, &c.ras);
     let (relax, collisions) = (c.plan.relax, c.plan.collisions);
-    // per Ra: the mean over initial conditions of ⟨C²⟩ and rms(C), and how many kept their sign
+    let points: Vec<OnsetRun> = runs.iter().map(OnsetRun::of).collect();
+    let (per_ra, (rc, rc_err)) = onset_tables(&base, &points, &args.out)?;
+    let ob = 8.0 * PI.powi(4);
+    let mut summary = Summary::default();
+    inputs(&mut summary, args, &base);
+    summary.input("ra", ras.clone());
+    summary.input("runs_per_ra", c.runs_per_ra);
+    summary.input("relax_collisions", relax);
+    summary.input("collisions_per_run", collisions);
+    costs(&mut summary, runs);
+    summary.run("wall_seconds", wall);
+    onset_headlines(&mut summary, rc, rc_err);
+    let path = summary.write(&args.out)?;
+    println!(
+        "convection onset at Fr = {}, N = {}, ρ_A = {}: {} runs, {} collisions in {:.0} s on {} threads",
+        base.fr,
+        base.n,
+        base.density,
+        runs.len(),
+        runs.iter().map(Run::collisions).sum::<u64>(),
+        wall,
+        rayon::current_num_threads()
+    );
+    for r in &per_ra {
+        println!(
+            "  Ra = {:6.0}: ⟨C²⟩ = {:8.3} ± {:.3}, rms(C) = {:.3}, convective in {}/{}",
+            r[0], r[1], r[2], r[3], r[5], r[6]
+        );
+    }
+    println!(
+        "  Ra_c = {rc:.0} ± {rc_err:.0} (notes eq 96: 712 ± 56; Oberbeck–Boussinesq 8π⁴ = {ob:.0})"
+    );
+    println!("wrote {} and onset.csv, onset.png", path.display());
+    Ok(())
+}
+
+/// The onset's headline results.
+fn onset_headlines(summary: &mut Summary, rc: f64, rc_err: f64) {
+    summary.result(
+        "Ra_c",
+        headline(
+            rc,
+            Some(rc_err),
+            Some(712.0),
+            "weighted least squares of ⟨C²⟩ = b + a·max(0, Ra − Ra_c) over the Ra points (mean of the initial conditions, their standard error); error from Δχ² = 1; notes eq 96: 712 ± 56 (Fr = 1, N = 1600, ρ̄_A = 0.25)",
+        ),
+    );
+    summary.result(
+        "Ra_c_oberbeck_boussinesq",
+        headline(
+            8.0 * PI.powi(4),
+            None,
+            None,
+            "8π⁴: one roll in a square box with stress-free walls",
+        ),
+    );
+}
+
+/// Writes onset.csv (per Ra: the mean over initial conditions of ⟨C²⟩ and rms(C), and how many
+/// kept their sign), onset_runs.csv and the onset chart from the runs, in the order given (Ra by
+/// Ra, initial conditions in seed order); returns the per-Ra rows and the fitted (Ra_c, error).
+fn onset_tables(
+    base: &State,
+    runs: &[OnsetRun],
+    dir: &Path,
+) -> Result<(Vec<Vec<f64>>, (f64, f64)), Box<dyn std::error::Error>> {
+    let mut ras: Vec<f64> = runs.iter().map(|r| r.ra).collect();
+    ras.dedup();
     let per_ra: Vec<Vec<f64>> = ras
         .iter()
         .map(|&ra| {
-            let rs: Vec<&Run> = runs.iter().filter(|r| r.state.ra == ra).collect();
-            let (c2, c2e) = mean_stderr(&rs.iter().map(|r| r.c2()).collect::<Vec<_>>());
-            let (rms, rmse) = mean_stderr(&rs.iter().map(|r| r.rms()).collect::<Vec<_>>());
-            let conv = rs.iter().filter(|r| r.convective()).count();
+            let rs: Vec<&OnsetRun> = runs.iter().filter(|r| r.ra == ra).collect();
+            let (c2, c2e) = mean_stderr(&rs.iter().map(|r| r.c2).collect::<Vec<_>>());
+            let (rms, rmse) = mean_stderr(&rs.iter().map(|r| r.rms).collect::<Vec<_>>());
+            let conv = rs.iter().filter(|r| r.convective).count();
             vec![
                 ra,
                 c2,
@@ -580,7 +677,7 @@ fn onset(
         })
         .collect();
     write_csv(
-        &args.out,
+        dir,
         "onset.csv",
         &[
             "Ra",
@@ -595,17 +692,10 @@ fn onset(
     )?;
     let runs_rows: Vec<Vec<f64>> = runs
         .iter()
-        .map(|r| {
-            vec![
-                r.state.ra,
-                r.c2(),
-                r.rms(),
-                f64::from(u8::from(r.convective())),
-            ]
-        })
+        .map(|r| vec![r.ra, r.c2, r.rms, f64::from(u8::from(r.convective))])
         .collect();
     write_csv(
-        &args.out,
+        dir,
         "onset_runs.csv",
         &["Ra", "C2", "rms_C", "convective"],
         &runs_rows,
@@ -616,6 +706,7 @@ fn onset(
             .map(|r| (r[0], r[1], r[2]))
             .collect::<Vec<_>>(),
     );
+    let runs_per_ra = per_ra.first().map_or(0.0, |r| r[6]);
     let ob = 8.0 * PI.powi(4);
     let hi = ras.iter().copied().fold(0.0, f64::max);
     let lo = ras.iter().copied().fold(f64::INFINITY, f64::min);
@@ -630,7 +721,7 @@ fn onset(
                 y_label: "⟨C²⟩".into(),
                 series: vec![
                     Series::data(
-                        format!("mean of {} initial conditions", c.runs_per_ra),
+                        format!("mean of {runs_per_ra} initial conditions"),
                         per_ra.iter().map(|r| (r[0], r[1])).collect(),
                         Some(per_ra.iter().map(|r| r[2]).collect()),
                     ),
@@ -673,55 +764,8 @@ fn onset(
         ],
         columns: 2,
     }
-    .write(&args.out, "onset")?;
-    let mut summary = Summary::default();
-    inputs(&mut summary, args, &base);
-    summary.input("ra", ras.clone());
-    summary.input("runs_per_ra", c.runs_per_ra);
-    summary.input("relax_collisions", relax);
-    summary.input("collisions_per_run", collisions);
-    costs(&mut summary, runs);
-    summary.run("wall_seconds", wall);
-    summary.result(
-        "Ra_c",
-        headline(
-            rc,
-            Some(rc_err),
-            Some(712.0),
-            "weighted least squares of ⟨C²⟩ = b + a·max(0, Ra − Ra_c) over the Ra points (mean of the initial conditions, their standard error); error from Δχ² = 1; notes eq 96: 712 ± 56 (Fr = 1, N = 1600, ρ̄_A = 0.25)",
-        ),
-    );
-    summary.result(
-        "Ra_c_oberbeck_boussinesq",
-        headline(
-            ob,
-            None,
-            None,
-            "8π⁴: one roll in a square box with stress-free walls",
-        ),
-    );
-    let path = summary.write(&args.out)?;
-    println!(
-        "convection onset at Fr = {}, N = {}, ρ_A = {}: {} runs, {} collisions in {:.0} s on {} threads",
-        base.fr,
-        base.n,
-        base.density,
-        runs.len(),
-        runs.iter().map(Run::collisions).sum::<u64>(),
-        wall,
-        rayon::current_num_threads()
-    );
-    for r in &per_ra {
-        println!(
-            "  Ra = {:6.0}: ⟨C²⟩ = {:8.3} ± {:.3}, rms(C) = {:.3}, convective in {}/{}",
-            r[0], r[1], r[2], r[3], r[5], r[6]
-        );
-    }
-    println!(
-        "  Ra_c = {rc:.0} ± {rc_err:.0} (notes eq 96: 712 ± 56; Oberbeck–Boussinesq 8π⁴ = {ob:.0})"
-    );
-    println!("wrote {} and onset.csv, onset.png", path.display());
-    Ok(())
+    .write(dir, "onset")?;
+    Ok((per_ra, (rc, rc_err)))
 }
 
 /// The Ra values of the Fig. 12 runs: a convective and a marginal case. The notes' pair is 1200 and
@@ -834,9 +878,12 @@ fn write_map(
 }
 
 /// `--merge`: the (Ra, Fr) map from the output folders of single runs (`--ra X --fr Y --seed S`),
-/// as a workflow on many machines produces them (workflows/convection-map).
+/// as a workflow on many machines produces them (workflows/convection-map); with `--onset`, the
+/// onset study at one Fr from such runs instead (its tables and Ra_c fit).
 fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let mut points: Vec<(f64, f64, bool, f64)> = Vec::new();
+    // (seed, run) for the onset
+    let mut onset_runs: Vec<(u64, OnsetRun)> = Vec::new();
     let mut base: Option<State> = None;
     for dir in dirs {
         let text = std::fs::read_to_string(dir.join("summary.json")).map_err(|e| {
@@ -878,11 +925,51 @@ fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::error::Error>
             ) > 0.5;
             let c2 = num(&s["results"][format!("c2_ra{ra}")]["value"], "c2");
             points.push((ra, state.fr, kept, c2));
+            if args.onset {
+                let rms = num(&s["results"][format!("rms_ra{ra}")]["value"], "rms");
+                let seed = num(&inputs["seed"], "inputs.seed") as u64;
+                let run = OnsetRun {
+                    ra,
+                    c2,
+                    rms,
+                    convective: kept,
+                };
+                onset_runs.push((seed, run));
+            }
         }
     }
     let base = exit_on_input_error(
         base.ok_or_else(|| InputError::range("merge", 0, "at least one folder")),
     );
+    if args.onset {
+        if points.iter().any(|p| p.1 != base.fr) {
+            exit_on_input_error::<(), _>(Err(InputError::Contradiction(
+                "merge --onset: the folders hold more than one Fr".into(),
+            )));
+        }
+        // Ra by Ra, initial conditions in seed order, as the one-process onset runs them
+        onset_runs.sort_by(|a, b| a.1.ra.total_cmp(&b.1.ra).then(a.0.cmp(&b.0)));
+        let runs: Vec<OnsetRun> = onset_runs.into_iter().map(|(_, r)| r).collect();
+        let (per_ra, (rc, rc_err)) = onset_tables(&base, &runs, &args.out)?;
+        let mut summary = Summary::default();
+        summary.input("merged_runs", dirs.len());
+        summary.input("n", base.n);
+        summary.input("density", base.density);
+        summary.input("fr", base.fr);
+        summary.run(
+            "note",
+            "merged from single runs; their costs are in their own summaries",
+        );
+        onset_headlines(&mut summary, rc, rc_err);
+        let path = summary.write(&args.out)?;
+        println!(
+            "merged {} runs into the onset at {} Ra values: Ra_c = {rc:.0} ± {rc_err:.0}; wrote {} and onset.csv, onset.png",
+            runs.len(),
+            per_ra.len(),
+            path.display()
+        );
+        return Ok(());
+    }
     let mut keys: Vec<(f64, f64)> = points.iter().map(|p| (p.0, p.1)).collect();
     keys.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)));
     keys.dedup();
