@@ -648,6 +648,10 @@ fn onset_headlines(summary: &mut Summary, rc: f64, rc_err: f64) {
     );
 }
 
+/// The onset's rows per Ra (Ra, ⟨C²⟩ and its error, rms(C) and its error, convective runs, runs)
+/// and the fitted (Ra_c, error).
+type OnsetTable = (Vec<Vec<f64>>, (f64, f64));
+
 /// Writes onset.csv (per Ra: the mean over initial conditions of ⟨C²⟩ and rms(C), and how many
 /// kept their sign), onset_runs.csv and the onset chart from the runs, in the order given (Ra by
 /// Ra, initial conditions in seed order); returns the per-Ra rows and the fitted (Ra_c, error).
@@ -655,7 +659,7 @@ fn onset_tables(
     base: &State,
     runs: &[OnsetRun],
     dir: &Path,
-) -> Result<(Vec<Vec<f64>>, (f64, f64)), Box<dyn std::error::Error>> {
+) -> Result<OnsetTable, Box<dyn std::error::Error>> {
     let mut ras: Vec<f64> = runs.iter().map(|r| r.ra).collect();
     ras.dedup();
     let per_ra: Vec<Vec<f64>> = ras
