@@ -56,19 +56,23 @@ pub fn strain_from_stress_ratio(xi: f64) -> Option<f64> {
         return None;
     }
     let target = xi.abs();
-    let (mut lo, mut hi) = (0.0, GAMMA_LIMIT);
+    Some(-xi.signum() * bisect(0.0, GAMMA_LIMIT, |g| -stress_ratio(g) < target))
+}
+
+/// The point in [lo, hi] where `below` turns from true to false, by bisection to the last bit.
+fn bisect(mut lo: f64, mut hi: f64, below: impl Fn(f64) -> bool) -> f64 {
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
         if mid <= lo || mid >= hi {
             break;
         }
-        if -stress_ratio(mid) < target {
+        if below(mid) {
             lo = mid;
         } else {
             hi = mid;
         }
     }
-    Some(-xi.signum() * 0.5 * (lo + hi))
+    0.5 * (lo + hi)
 }
 
 /// q_x/(γ q_y) at a uniform strain (eq 111): −18(2 − γ²)/(4 − 3γ² + √Δ), → −9/2 as γ → 0. Heat
@@ -134,19 +138,7 @@ impl TemperatureProfile {
     /// T(y), inverting [`Self::distance`] by bisection (it falls monotonically with T).
     pub fn temperature(&self, y: f64) -> f64 {
         let y = y.abs();
-        let (mut lo, mut hi) = (0.0, self.t_max);
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if mid <= lo || mid >= hi {
-                break;
-            }
-            if self.distance(mid) > y {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        0.5 * (lo + hi)
+        bisect(0.0, self.t_max, |t| self.distance(t) > y)
     }
 
     /// T'(y) = −sign(y) √(2K(T_max − T)/T).

@@ -250,72 +250,88 @@ fn height(b: &Block, k: usize) -> f64 {
     b.grid.centre(1, k) - 0.5 * b.grid.size[1]
 }
 
-/// P_xy and P_yy: the momentum flux through the interior horizontal mesh lines (crossings and
-/// collisions, eq 11), averaged over them. The lines on the walls carry no collisions, so they are
-/// left out.
-fn stresses(b: &Block) -> (f64, f64) {
-    let m = b.grid.cells[1];
-    let sum = (1..m).fold(Vec2::ZERO, |s, k| s + b.line_flux(1, k).total_momentum());
-    let mean = (1.0 / (m - 1) as f64) * sum;
-    (mean.x, mean.y)
+/// One block reduced to what the analysis reads, computed once: the fields of every mesh row, the
+/// momentum flux through every horizontal mesh line, and the uniform stresses.
+struct Rows {
+    /// Fields of each row, averaged along x.
+    fields: Vec<Fields>,
+    /// Row height h.
+    h: f64,
+    /// Momentum flux (P_xy, P_yy) through the row's bounding lines: crossings and collisions
+    /// (eq 11), averaged over the interior ones (a wall line carries no collisions).
+    lines: Vec<Vec2>,
+    /// P_xy and P_yy: the same flux averaged over every interior line.
+    stress: Vec2,
 }
 
-/// The strain γ = τ v_x' of row `k` (eq 98), with Grad's τ (eq 83) at the row's temperature and
-/// pressure `p` (the measured tr P/2, as the notes do, or Boltzmann's nT), and v_x' from central
-/// differences of the row velocities (one-sided at the walls).
-fn strain_at(b: &Block, k: usize, p: fn(&Fields) -> f64) -> f64 {
-    let m = b.grid.cells[1];
-    let (lo, hi) = (k.saturating_sub(1), (k + 1).min(m - 1));
-    let dv = (b.row(hi).velocity.x - b.row(lo).velocity.x) / (b.grid.h(1) * (hi - lo) as f64);
-    let f = b.row(k);
-    grad::relaxation_time(p(&f), f.temperature) * dv
-}
+impl Rows {
+    fn new(b: &Block) -> Self {
+        let m = b.grid.cells[1];
+        let flux: Vec<Vec2> = (0..=m)
+            .map(|k| b.line_flux(1, k).total_momentum())
+            .collect();
+        let lines = (0..m)
+            .map(|k| {
+                let (lo, hi) = (k.max(1), (k + 1).min(m - 1));
+                let sum = flux[lo..=hi].iter().fold(Vec2::ZERO, |s, &f| s + f);
+                (1.0 / (hi - lo + 1) as f64) * sum
+            })
+            .collect();
+        let sum = flux[1..m].iter().fold(Vec2::ZERO, |s, &f| s + f);
+        Rows {
+            fields: (0..m).map(|k| b.row(k)).collect(),
+            h: b.grid.h(1),
+            lines,
+            stress: (1.0 / (m - 1) as f64) * sum,
+        }
+    }
 
-/// γ of row `k` with the measured pressure.
-fn strain(b: &Block, k: usize) -> f64 {
-    strain_at(b, k, Fields::pressure)
+    /// d f/dy at row `k`: central differences of the rows, one-sided at the walls.
+    fn derivative(&self, k: usize, f: fn(&Fields) -> f64) -> f64 {
+        let (lo, hi) = (k.saturating_sub(1), (k + 1).min(self.fields.len() - 1));
+        (f(&self.fields[hi]) - f(&self.fields[lo])) / (self.h * (hi - lo) as f64)
+    }
+
+    /// The strain γ = τ v_x' of row `k` (eq 98), with Grad's τ (eq 83) at the row's temperature and
+    /// pressure `p` (the measured tr P/2, as the notes do, or Boltzmann's nT).
+    fn strain(&self, k: usize, p: fn(&Fields) -> f64) -> f64 {
+        let f = &self.fields[k];
+        grad::relaxation_time(p(f), f.temperature) * self.derivative(k, |f| f.velocity.x)
+    }
+
+    /// q_y + P_xy v_x of row `k`: the total energy flux across the channel, zero in a stationary
+    /// state by symmetry (the exact energy balance).
+    fn energy_flux(&self, k: usize) -> f64 {
+        let f = &self.fields[k];
+        f.heat_flux().y + self.stress.x * f.velocity.x
+    }
+
+    /// γ* of §7(a): the uniform strain whose stress ratio (eq 110) is the measured P_xy/P_yy (NaN
+    /// beyond the range of eq 110).
+    fn strain_from_stresses(&self) -> f64 {
+        grad::strain_from_stress_ratio(self.stress.x / self.stress.y).unwrap_or(f64::NAN)
+    }
 }
 
 /// The ideal-gas pressure nT of a row, which Boltzmann's and Grad's theory assume.
 fn ideal_pressure(f: &Fields) -> f64 {
     f.number_density * f.temperature
 }
-
-/// T'(y) of row `k`, by the same differences.
-fn temperature_slope(b: &Block, k: usize) -> f64 {
-    let m = b.grid.cells[1];
-    let (lo, hi) = (k.saturating_sub(1), (k + 1).min(m - 1));
-    (b.row(hi).temperature - b.row(lo).temperature) / (b.grid.h(1) * (hi - lo) as f64)
-}
-
-/// The bulk: rows within the middle half of the channel, |y| < L/4, away from the wall layers.
-fn bulk_rows(b: &Block) -> Vec<usize> {
-    let l = b.grid.size[1];
-    (0..b.grid.cells[1])
-        .filter(|&k| height(b, k).abs() < 0.25 * l)
-        .collect()
-}
-
-/// γ averaged over the bulk rows, with τ at the pressure `p`.
-fn bulk_strain(b: &Block, p: fn(&Fields) -> f64) -> f64 {
-    let rows = bulk_rows(b);
-    rows.iter().map(|&k| strain_at(b, k, p)).sum::<f64>() / rows.len() as f64
-}
-
-/// γ* of §7(a): the uniform strain whose stress ratio (eq 110) is the measured P_xy/P_yy (NaN beyond
-/// the range of eq 110).
-fn strain_from_stresses(b: &Block) -> f64 {
-    let (p_xy, p_yy) = stresses(b);
-    grad::strain_from_stress_ratio(p_xy / p_yy).unwrap_or(f64::NAN)
-}
 // ANCHOR_END: measurements
 
 /// A measured profile: per mesh row, mean and block standard error.
 type Profile = Vec<(f64, f64)>;
 
-fn profile(blocks: &[Block], f: impl Fn(&Block, usize) -> f64) -> Profile {
-    (0..blocks[0].grid.cells[1])
-        .map(|k| over(blocks, |b| f(b, k)))
+/// Mean and block standard error of `f` over the blocks.
+fn over_rows(blocks: &[Rows], f: impl Fn(&Rows) -> f64) -> (f64, f64) {
+    let values: Vec<f64> = blocks.iter().map(f).collect();
+    let (m, e) = engine::stats::mean_stderr(&values);
+    (m, e.unwrap_or(f64::NAN))
+}
+
+fn profile(blocks: &[Rows], f: impl Fn(&Rows, usize) -> f64) -> Profile {
+    (0..blocks[0].fields.len())
+        .map(|k| over_rows(blocks, |b| f(b, k)))
         .collect()
 }
 
@@ -333,6 +349,8 @@ struct Analysis {
     p: Profile,
     /// The exact energy balance q_y + P_xy v_x, zero at every height in a stationary state.
     energy_balance: Profile,
+    /// Its mean over the bulk rows, over the largest bulk |q_y|.
+    energy_balance_bulk: (f64, f64),
     p_xy_rows: Profile,
     p_yy_rows: Profile,
     p_xy: (f64, f64),
@@ -342,13 +360,14 @@ struct Analysis {
     gamma_bulk: (f64, f64),
     /// The same with τ at Boltzmann's pressure nT.
     gamma_bulk_ideal: (f64, f64),
-    /// Wall tractions: x-momentum given to the gas by the top and by the bottom wall, per unit time
-    /// and length (−P_xy and +P_xy).
-    traction: [(f64, f64); 2],
+    /// x-momentum the top wall gives the gas per unit time and length: −P_xy.
+    traction: (f64, f64),
     /// T_max fitted with 1 … M/4 rows left out at each wall (§7(b)).
     t_max_fits: Vec<(usize, f64)>,
     /// The theory's profile (eq 113 corrected, T_max from the fit without the wall quarters).
     theory: Option<TemperatureProfile>,
+    /// The same fit block by block: mean and standard error of T_max.
+    t_max: Option<(f64, f64)>,
     /// The same fit with the draft's eq 113 (√K y).
     printed: Option<TemperatureProfile>,
     /// Grad's wall-layer length at γ* (engine::grad_couette::wall_layer_length).
@@ -358,43 +377,52 @@ struct Analysis {
     closed_form_deviation: Option<f64>,
 }
 
-/// Rows with `leave` rows left out at each wall, as (y, T, 1/stderr²) for the T_max fit.
-fn fit_points(a_y: &[f64], t: &Profile, leave: usize) -> Vec<(f64, f64, f64)> {
-    let m = t.len();
-    (leave..m - leave)
-        .map(|k| (a_y[k], t[k].0, 1.0 / t[k].1.max(1e-12).powi(2)))
+/// Rows with `leave` rows left out at each wall, as (y, T, 1/stderr²) for the T_max fit, the
+/// temperatures from `t` and the weights from the pooled errors `errors`.
+fn fit_points(y: &[f64], t: &[f64], errors: &Profile, leave: usize) -> Vec<(f64, f64, f64)> {
+    (leave..t.len() - leave)
+        .map(|k| (y[k], t[k], 1.0 / errors[k].1.max(1e-12).powi(2)))
         .collect()
 }
 
 impl Analysis {
     fn new(channel: Channel, stage: Stage) -> Self {
-        let blocks = &stage.blocks;
-        let m = blocks[0].grid.cells[1];
-        let y: Vec<f64> = (0..m).map(|k| height(&blocks[0], k)).collect();
-        let row = |f: fn(&Fields) -> f64| profile(blocks, move |b, k| f(&b.row(k)));
-        let line = |f: fn(Vec2) -> f64| {
-            profile(blocks, move |b, k| {
-                // the row's two bounding lines; a wall line carries only the wall's share
-                let l = b.grid.cells[1];
-                let (lo, hi) = (k.max(1), (k + 1).min(l - 1));
-                let s = (lo..=hi).fold(Vec2::ZERO, |s, j| s + b.line_flux(1, j).total_momentum());
-                f((1.0 / (hi - lo + 1) as f64) * s)
+        let blocks: Vec<Rows> = stage.blocks.iter().map(Rows::new).collect();
+        let m = blocks[0].fields.len();
+        let y: Vec<f64> = (0..m).map(|k| height(&stage.blocks[0], k)).collect();
+        // the bulk: rows within the middle half of the channel, |y| < L/4, away from the walls
+        let bulk: Vec<usize> = (0..m)
+            .filter(|&k| y[k].abs() < 0.25 * channel.side())
+            .collect();
+        let row = |f: fn(&Fields) -> f64| profile(&blocks, move |b, k| f(&b.fields[k]));
+        let bulk_strain = |p: fn(&Fields) -> f64| {
+            over_rows(&blocks, |b| {
+                bulk.iter().map(|&k| b.strain(k, p)).sum::<f64>() / bulk.len() as f64
             })
         };
-        let p_xy = over(blocks, |b| stresses(b).0);
-        let p_yy = over(blocks, |b| stresses(b).1);
-        let gamma_theory = over(blocks, strain_from_stresses);
+        let p_xy = over_rows(&blocks, |b| b.stress.x);
+        let p_yy = over_rows(&blocks, |b| b.stress.y);
+        let gamma_theory = over_rows(&blocks, Rows::strain_from_stresses);
         let k = grad::profile_constant(gamma_theory.0, p_yy.0);
         let t = row(|f| f.temperature);
+        let t_mean: Vec<f64> = t.iter().map(|x| x.0).collect();
         let fits: Vec<(usize, f64)> = (1..=m / 4)
             .map(|leave| {
-                let fit = TemperatureProfile::fit(k, &fit_points(&y, &t, leave));
+                let fit = TemperatureProfile::fit(k, &fit_points(&y, &t_mean, &t, leave));
                 (leave, fit.t_max)
             })
             .collect();
         let usable = k > 0.0 && gamma_theory.0.is_finite();
-        let theory = usable.then(|| TemperatureProfile::fit(k, &fit_points(&y, &t, m / 4)));
-        let printed = usable.then(|| TemperatureProfile::fit(k / 2.0, &fit_points(&y, &t, m / 4)));
+        let fit =
+            |k: f64, t_rows: &[f64]| TemperatureProfile::fit(k, &fit_points(&y, t_rows, &t, m / 4));
+        let theory = usable.then(|| fit(k, &t_mean));
+        let printed = usable.then(|| fit(k / 2.0, &t_mean));
+        let t_max = usable.then(|| {
+            over_rows(&blocks, |b| {
+                let t_block: Vec<f64> = b.fields.iter().map(|f| f.temperature).collect();
+                fit(k, &t_block).t_max
+            })
+        });
         let wall_layer =
             theory.and_then(|p| grad::wall_layer_length(gamma_theory.0, p_yy.0, p.t_max));
         let closed_form_deviation = theory.zip(wall_layer).and_then(|(p, lambda)| {
@@ -405,35 +433,40 @@ impl Analysis {
                 (20.0 * lambda).min(0.5 * channel.side()),
             )
         });
-        let tops = [engine::Side::Top, engine::Side::Bottom];
+        let q_scale = over_rows(&blocks, |b| {
+            bulk.iter()
+                .map(|&k| b.fields[k].heat_flux().y.abs())
+                .fold(0.0, f64::max)
+        })
+        .0;
+        let energy_balance_bulk = over_rows(&blocks, |b| {
+            let sum: f64 = bulk.iter().map(|&k| b.energy_flux(k)).sum();
+            sum / (bulk.len() as f64 * q_scale)
+        });
         Analysis {
             channel,
             y,
-            gamma: profile(blocks, strain),
-            dt: profile(blocks, temperature_slope),
+            gamma: profile(&blocks, |b, k| b.strain(k, Fields::pressure)),
+            dt: profile(&blocks, |b, k| b.derivative(k, |f| f.temperature)),
             v_x: row(|f| f.velocity.x),
             q_x: row(|f| f.heat_flux().x),
             q_y: row(|f| f.heat_flux().y),
             p: row(|f| f.pressure()),
-            energy_balance: profile(blocks, |b, k| {
-                let f = b.row(k);
-                f.heat_flux().y + stresses(b).0 * f.velocity.x
-            }),
-            p_xy_rows: line(|v| v.x),
-            p_yy_rows: line(|v| v.y),
+            energy_balance: profile(&blocks, Rows::energy_flux),
+            energy_balance_bulk,
+            p_xy_rows: profile(&blocks, |b, k| b.lines[k].x),
+            p_yy_rows: profile(&blocks, |b, k| b.lines[k].y),
             t,
             p_xy,
             p_yy,
-            xi: over(blocks, |b| {
-                let (xy, yy) = stresses(b);
-                xy / yy
-            }),
+            xi: over_rows(&blocks, |b| b.stress.x / b.stress.y),
             gamma_theory,
-            gamma_bulk: over(blocks, |b| bulk_strain(b, Fields::pressure)),
-            gamma_bulk_ideal: over(blocks, |b| bulk_strain(b, ideal_pressure)),
-            traction: tops.map(|side| over(blocks, |b| b.wall_flux(side).momentum.x)),
+            gamma_bulk: bulk_strain(Fields::pressure),
+            gamma_bulk_ideal: bulk_strain(ideal_pressure),
+            traction: over(&stage.blocks, |b| b.wall_flux(engine::Side::Top).momentum.x),
             t_max_fits: fits,
             theory,
+            t_max,
             printed,
             wall_layer,
             closed_form_deviation,
@@ -450,6 +483,33 @@ impl Analysis {
     /// The theory's q_y (eq 115) at height y.
     fn q_y_theory(&self, p: &TemperatureProfile, y: f64) -> f64 {
         -grad::conductivity(self.gamma_theory.0, self.p_yy.0, p.temperature(y)) * p.slope(y)
+    }
+
+    /// A measured profile against y/L, with its error bars.
+    fn measured(&self, label: &str, p: &Profile) -> Series {
+        let l = self.channel.side();
+        Series::data(
+            label,
+            self.y.iter().zip(p).map(|(y, v)| (y / l, v.0)).collect(),
+            Some(p.iter().map(|v| v.1).collect()),
+        )
+    }
+
+    /// A theory curve f(y) against y/L across the channel.
+    fn across(&self, f: &dyn Fn(f64) -> f64) -> Vec<(f64, f64)> {
+        let l = self.channel.side();
+        (0..=200)
+            .map(|i| {
+                let y = -0.5 * l + l * i as f64 / 200.0;
+                (y / l, f(y))
+            })
+            .collect()
+    }
+
+    /// The theory's q_x (eq 111 with eq 115) at height y.
+    fn q_x_theory(&self, p: &TemperatureProfile, y: f64) -> f64 {
+        let g = self.gamma_theory.0;
+        grad::heat_flux_ratio(g) * g * self.q_y_theory(p, y)
     }
 }
 
@@ -553,7 +613,7 @@ fn summarize(s: &mut Summary, a: &Analysis) {
         "Pxy",
         headline(
             a.p_xy,
-            Some(-a.traction[0].0),
+            Some(-a.traction.0),
             "y-flux of x-momentum through the interior mesh lines (crossings + collisions); reference: minus the top wall's traction",
         ),
     );
@@ -591,16 +651,11 @@ fn summarize(s: &mut Summary, a: &Analysis) {
             },
         );
     }
-    if let Some(p) = a.theory {
-        let (t_max, e) = over(&a.stage.blocks, |b| {
-            let t = profile(std::slice::from_ref(b), |b, k| b.row(k).temperature);
-            let w: Profile = t.iter().zip(&a.t).map(|(x, all)| (x.0, all.1)).collect();
-            TemperatureProfile::fit(p.k, &fit_points(&a.y, &w, a.y.len() / 4)).t_max
-        });
+    if let (Some(p), Some(t_max)) = (a.theory, a.t_max) {
         s.result(
             "T_max",
             headline(
-                (t_max, e),
+                t_max,
                 Some(p.t_max),
                 "T_max of eq 113 (corrected) fitted to T(y) over |y| < L/4, per block; reference: the fit to the pooled profile",
             ),
@@ -647,29 +702,10 @@ fn summarize(s: &mut Summary, a: &Analysis) {
             },
         );
     }
-    let q_scale = over(&a.stage.blocks, |b| {
-        let rows = bulk_rows(b);
-        rows.iter()
-            .map(|&k| b.row(k).heat_flux().y.abs())
-            .fold(0.0, f64::max)
-    })
-    .0;
-    let balance = over(&a.stage.blocks, |b| {
-        let rows = bulk_rows(b);
-        let p_xy = stresses(b).0;
-        let sum: f64 = rows
-            .iter()
-            .map(|&k| {
-                let f = b.row(k);
-                f.heat_flux().y + p_xy * f.velocity.x
-            })
-            .sum();
-        sum / (rows.len() as f64 * q_scale)
-    });
     s.result(
         "energy_balance",
         headline(
-            balance,
+            a.energy_balance_bulk,
             Some(0.0),
             "mean of q_y + P_xy v_x over the bulk rows, over the largest bulk |q_y|: the exact energy balance makes it 0; block errors",
         ),
@@ -685,20 +721,10 @@ fn overlay(
     theory: &dyn Fn(&Analysis, &TemperatureProfile, f64) -> f64,
 ) {
     for o in others {
-        let (l, c) = (o.channel.side(), o.channel);
-        let p = pick(o);
-        series.push(Series::data(
-            format!("measured, N = {}, v₀ = {:.3}", c.n, c.v0),
-            o.y.iter().zip(p).map(|(y, v)| (y / l, v.0)).collect(),
-            Some(p.iter().map(|v| v.1).collect()),
-        ));
+        let c = o.channel;
+        series.push(o.measured(&format!("measured, N = {}, v₀ = {:.3}", c.n, c.v0), pick(o)));
         if let Some(th) = o.theory {
-            let curve = (0..=200)
-                .map(|i| {
-                    let y = l * (i as f64 / 200.0 - 0.5);
-                    (y / l, theory(o, &th, y))
-                })
-                .collect();
+            let curve = o.across(&|y| theory(o, &th, y));
             series.push(Series::line(format!("theory, N = {}", c.n), curve));
         }
     }
@@ -710,27 +736,10 @@ fn charts(
     dir: &Path,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let c = &a.channel;
-    let half = 0.5 * c.side();
     let l = c.side();
     let title = |what: &str| format!("{what} (N = {}, ρ_A = {}, v₀ = {})", c.n, c.density, c.v0);
-    let scaled = |p: &Profile| -> (Vec<(f64, f64)>, Vec<f64>) {
-        (
-            a.y.iter().zip(p).map(|(y, v)| (y / l, v.0)).collect(),
-            p.iter().map(|v| v.1).collect(),
-        )
-    };
-    let data = |label: &str, p: &Profile| {
-        let (pts, err) = scaled(p);
-        Series::data(label, pts, Some(err))
-    };
-    let across = |f: &dyn Fn(f64) -> f64| -> Vec<(f64, f64)> {
-        (0..=200)
-            .map(|i| {
-                let y = -half + l * i as f64 / 200.0;
-                (y / l, f(y))
-            })
-            .collect()
-    };
+    let data = |label: &str, p: &Profile| a.measured(label, p);
+    let across = |f: &dyn Fn(f64) -> f64| a.across(f);
     // Fig. 13: γ(y) against γ*
     let g = a.gamma_theory.0;
     Chart {
@@ -805,17 +814,12 @@ fn charts(
         }
         .write(dir, "heat_flux_y")?;
         // Fig. 16: q_x against eq 111
-        let ratio = grad::heat_flux_ratio(g);
         let mut series = vec![
             data(&format!("measured, N = {}", c.n), &a.q_x),
-            Series::line(
-                "eq 111 with eq 115",
-                across(&|y| ratio * g * a.q_y_theory(&p, y)),
-            ),
+            Series::line("eq 111 with eq 115", across(&|y| a.q_x_theory(&p, y))),
         ];
         overlay(&mut series, others, |o| &o.q_x, &|o, p, y| {
-            let g = o.gamma_theory.0;
-            grad::heat_flux_ratio(g) * g * o.q_y_theory(p, y)
+            o.q_x_theory(p, y)
         });
         Chart {
             title: title("Fig. 16: heat flux along the channel q_x"),
@@ -875,12 +879,7 @@ fn write_state(
         a.theory.map_or([f64::NAN; 4], |p| {
             let y = a.y[k];
             let qy = a.q_y_theory(&p, y);
-            [
-                p.temperature(y),
-                p.slope(y),
-                qy,
-                grad::heat_flux_ratio(a.gamma_theory.0) * a.gamma_theory.0 * qy,
-            ]
+            [p.temperature(y), p.slope(y), qy, a.q_x_theory(&p, y)]
         })
     };
     let rows: Vec<Vec<f64>> = (0..m)
