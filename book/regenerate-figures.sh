@@ -3,8 +3,8 @@
 # binary, arguments or - for none, the file the run writes), and copies each into src/figures. Each
 # distinct command runs once, in order, from the repository root, into out/figures/<binary>_<args>/
 # (the arguments without dashes, other characters as _). A row whose figure is - is a run that a
-# later row needs (a sweep that a --merge row reads). All of them take a few hours on this
-# project's 2-core machine (the convection onset alone about 16 minutes); `--list` prints the
+# later row needs (a sweep that a --merge row reads). A full pass has not been timed; the longest
+# commands (the convection onset, the Couette sweep) take 15–20 minutes each on two cores; `--list` prints the
 # commands without running them, and `--only BINARY` remakes one binary's figures.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"

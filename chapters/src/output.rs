@@ -82,3 +82,32 @@ pub fn write_csv(
     w.flush()?;
     Ok(path)
 }
+
+/// The `summary.json` of the run whose output folder is `dir`, as `--merge` reads it; a missing or
+/// malformed file is an input error naming `--merge` and the folder.
+pub fn read_summary(dir: &Path) -> Result<Value, engine::InputError> {
+    let refuse = |what: String| engine::InputError::range("merge", dir.display(), what);
+    let text = std::fs::read_to_string(dir.join("summary.json"))
+        .map_err(|e| refuse(format!("a run's output folder ({e})")))?;
+    serde_json::from_str(&text).map_err(|e| refuse(format!("a summary.json ({e})")))
+}
+
+/// The numeric rows of the CSV file `name` in `dir` (its header skipped), as `--merge` reads a
+/// sweep's table; `None` if there is no such file, an input error if it is not all numbers.
+pub fn read_table(dir: &Path, name: &str) -> Option<Result<Vec<Vec<f64>>, engine::InputError>> {
+    let mut reader = csv::Reader::from_path(dir.join(name)).ok()?;
+    let refuse = |what: String| engine::InputError::range("merge", dir.display(), what);
+    Some(
+        reader
+            .records()
+            .map(|record| {
+                let record = record.map_err(|e| refuse(format!("a readable {name} ({e})")))?;
+                record
+                    .iter()
+                    .map(|x| x.parse::<f64>())
+                    .collect::<Result<Vec<f64>, _>>()
+                    .map_err(|e| refuse(format!("a {name} of numbers ({e})")))
+            })
+            .collect(),
+    )
+}

@@ -18,7 +18,7 @@
 
 use chapters::checkpoint::{self, Resumable, Session};
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
-use chapters::output::{Headline, Summary, write_csv};
+use chapters::output::{Headline, Summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use chapters::stationary::{collisions_in, measure_block, over, thermal_relaxation_time};
 use chapters::{exit_on_input_error, parse_args};
@@ -1256,15 +1256,12 @@ fn merge(sweep: Sweep, dirs: &[PathBuf], out: &Path) -> Result<(), Box<dyn std::
     let mut rows: Vec<Vec<f64>> = Vec::new();
     for dir in dirs {
         let refuse = |what: String| InputError::range("merge", dir.display(), what);
-        let table = exit_on_input_error(
-            std::fs::read_to_string(dir.join("sweep.csv"))
-                .map_err(|e| refuse(format!("a conduction sweep's folder ({e})"))),
-        );
-        for line in table.lines().skip(1) {
-            let row: Result<Vec<f64>, _> = line.split(',').map(str::parse).collect();
-            let row = exit_on_input_error(
-                row.map_err(|e| refuse(format!("a sweep.csv of numbers ({e})"))),
-            );
+        let table = read_table(dir, "sweep.csv").unwrap_or_else(|| {
+            Err(refuse(
+                "a conduction sweep's folder, with a sweep.csv".into(),
+            ))
+        });
+        for row in exit_on_input_error(table) {
             if row.len() != SWEEP_COLUMNS.len() {
                 exit_on_input_error::<(), _>(Err(refuse(format!(
                     "a sweep.csv of {} columns",

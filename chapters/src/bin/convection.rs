@@ -15,7 +15,7 @@
 
 use chapters::checkpoint::{self, Resumable};
 use chapters::fields::{FieldMap, cell_means};
-use chapters::output::{Headline, Summary, write_csv};
+use chapters::output::{Headline, Summary, read_summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use chapters::stationary::{measure_block, thermal_relaxation_time};
 use chapters::{exit_on_input_error, parse_args};
@@ -890,14 +890,7 @@ fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::error::Error>
     let mut onset_runs: Vec<(u64, OnsetRun)> = Vec::new();
     let mut base: Option<State> = None;
     for dir in dirs {
-        let text = std::fs::read_to_string(dir.join("summary.json")).map_err(|e| {
-            InputError::range(
-                "merge",
-                dir.display(),
-                format!("a run's output folder ({e})"),
-            )
-        });
-        let s: serde_json::Value = serde_json::from_str(&exit_on_input_error(text))?;
+        let s = exit_on_input_error(read_summary(dir));
         let num = |v: &serde_json::Value, what: &str| {
             exit_on_input_error(v.as_f64().ok_or_else(|| {
                 InputError::range(

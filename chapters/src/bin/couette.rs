@@ -15,7 +15,7 @@
 
 use chapters::checkpoint::{self, CheckpointError, Session};
 use chapters::fields::write_profile;
-use chapters::output::{Headline, Summary, write_csv};
+use chapters::output::{Headline, Summary, read_summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Series};
 use chapters::stationary::{
     MeshRun, Stage, check_schedule, collisions_in, over, thermal_relaxation_time,
@@ -1122,25 +1122,14 @@ fn new_progress(args: &Args) -> Progress {
 fn merge(dirs: &[PathBuf], out: &Path) -> Result<(), Box<dyn std::error::Error>> {
     let mut rows: Vec<Vec<f64>> = Vec::new();
     for dir in dirs {
-        let refuse = |what: String| InputError::range("merge", dir.display(), what);
-        if let Ok(table) = std::fs::read_to_string(dir.join("sweep.csv")) {
-            for line in table.lines().skip(1) {
-                let row: Result<Vec<f64>, _> = line.split(',').map(str::parse).collect();
-                rows.push(exit_on_input_error(
-                    row.map_err(|e| refuse(format!("a sweep.csv of numbers ({e})"))),
-                ));
-            }
+        if let Some(table) = read_table(dir, "sweep.csv") {
+            rows.extend(exit_on_input_error(table));
             continue;
         }
-        let text = std::fs::read_to_string(dir.join("summary.json"))
-            .map_err(|e| refuse(format!("a run's output folder ({e})")));
-        let s: serde_json::Value = exit_on_input_error(
-            serde_json::from_str(&exit_on_input_error(text))
-                .map_err(|e| refuse(format!("a couette summary ({e})"))),
-        );
-        rows.push(exit_on_input_error(
-            sweep_row_from_summary(&s).ok_or_else(|| refuse("a couette summary".into())),
-        ));
+        let s = exit_on_input_error(read_summary(dir));
+        rows.push(exit_on_input_error(sweep_row_from_summary(&s).ok_or_else(
+            || InputError::range("merge", dir.display(), "a couette summary"),
+        )));
     }
     let count = rows.len();
     write_sweep(rows, out)?;
