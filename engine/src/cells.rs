@@ -87,29 +87,23 @@ impl Cells {
         self.head.is_empty()
     }
 
-    /// Column and row of a cell.
-    #[inline]
-    pub fn coords(&self, cell: usize) -> [usize; 2] {
-        [cell % self.m[0], cell / self.m[0]]
-    }
-
     /// Cell index from column and row.
     #[inline]
-    pub fn index(&self, c: [usize; 2]) -> usize {
-        c[0] + self.m[0] * c[1]
+    pub fn index(&self, c: [u32; 2]) -> usize {
+        c[0] as usize + self.m[0] * c[1] as usize
     }
 
-    /// The cell containing position `r` (clamped into the grid).
-    pub fn locate(&self, r: Vec2) -> usize {
+    /// Column and row of the cell containing position `r` (clamped into the grid).
+    pub fn locate(&self, r: Vec2) -> [u32; 2] {
         let c = |a: usize, x: f64| ((x / self.d[a]).floor().max(0.0) as usize).min(self.m[a] - 1);
-        self.index([c(0, r.x), c(1, r.y)])
+        [c(0, r.x) as u32, c(1, r.y) as u32]
     }
 
     /// Lower and upper bound of cell coordinate `c` along `axis`.
     #[inline]
-    pub fn bounds(&self, axis: usize, c: usize) -> (f64, f64) {
+    pub fn bounds(&self, axis: usize, c: u32) -> (f64, f64) {
         let lo = c as f64 * self.d[axis];
-        let hi = if c + 1 == self.m[axis] {
+        let hi = if c as usize + 1 == self.m[axis] {
             self.l[axis]
         } else {
             lo + self.d[axis]
@@ -153,36 +147,49 @@ impl Cells {
         }
     }
 
-    /// The cell at offset (`dx`, `dy`) ∈ {−1, 0, 1}² from `c`, with its periodic shift; `None` past a wall.
+    /// The coordinates at offsets −1, 0 and +1 from `c` along `axis`, each with the shift to add to
+    /// positions seen across a periodic boundary; `None` past a wall. The neighbourhood of a cell is
+    /// the product of the two axes' triples (see [`Cells::neighbour`]).
     #[inline]
-    pub fn offset(&self, c: [usize; 2], dx: isize, dy: isize) -> Option<Neighbour> {
-        let mut shift = Vec2::ZERO;
-        let mut out = [0usize; 2];
-        for (a, o) in [(0, dx), (1, dy)] {
-            let m = self.m[a] as isize;
-            let mut k = c[a] as isize + o;
-            if k < 0 || k >= m {
-                if !self.periodic[a] {
-                    return None;
-                }
-                let s = if k < 0 { -self.l[a] } else { self.l[a] };
-                *shift.get_mut(a) = s;
-                k = k.rem_euclid(m);
-            }
-            out[a] = k as usize;
-        }
-        Some(Neighbour {
-            cell: self.index(out),
-            shift,
-        })
+    pub fn steps_along(&self, axis: usize, c: u32) -> [Option<(u32, f64)>; 3] {
+        let last = self.m[axis] as u32 - 1;
+        let (periodic, l) = (self.periodic[axis], self.l[axis]);
+        let below = if c > 0 {
+            Some((c - 1, 0.0))
+        } else {
+            periodic.then_some((last, -l))
+        };
+        let above = if c < last {
+            Some((c + 1, 0.0))
+        } else {
+            periodic.then_some((0, l))
+        };
+        [below, Some((c, 0.0)), above]
     }
 
-    /// Cell reached by leaving `cell` through its side on `axis` (`upper` or lower), and whether that
-    /// wraps around a periodic boundary. `None` at a wall.
+    /// The cell at column `x` and row `y`, each a coordinate with its shift from
+    /// [`steps_along`](Self::steps_along).
     #[inline]
-    pub fn across(&self, cell: usize, axis: usize, upper: bool) -> Option<(usize, bool)> {
-        let mut c = self.coords(cell);
-        let m = self.m[axis];
+    pub fn neighbour(&self, x: (u32, f64), y: (u32, f64)) -> Neighbour {
+        Neighbour {
+            cell: self.index([x.0, y.0]),
+            shift: Vec2::new(x.1, y.1),
+        }
+    }
+
+    /// The own cell of `c` and the (up to) eight around it, row by row from below.
+    pub fn neighbourhood(&self, c: [u32; 2]) -> impl Iterator<Item = Neighbour> + '_ {
+        let (xs, ys) = (self.steps_along(0, c[0]), self.steps_along(1, c[1]));
+        ys.into_iter()
+            .flatten()
+            .flat_map(move |y| xs.into_iter().flatten().map(move |x| self.neighbour(x, y)))
+    }
+
+    /// Coordinates reached by leaving cell `c` through its side on `axis` (`upper` or lower), and
+    /// whether that wraps around a periodic boundary. `None` at a wall.
+    #[inline]
+    pub fn across(&self, mut c: [u32; 2], axis: usize, upper: bool) -> Option<([u32; 2], bool)> {
+        let m = self.m[axis] as u32;
         let wraps = if upper {
             c[axis] + 1 == m
         } else {
@@ -196,6 +203,6 @@ impl Cells {
         } else {
             (c[axis] + m - 1) % m
         };
-        Some((self.index(c), wraps))
+        Some((c, wraps))
     }
 }

@@ -145,16 +145,32 @@ impl EventLists {
     /// Adds an event for disk `i`; returns `false` if the list was full and an event was dropped.
     #[inline]
     pub fn push(&mut self, i: usize, e: Event) -> bool {
+        self.push_if(i, e, true)
+    }
+
+    /// Adds an event for disk `i` if `keep`, without a branch on `keep` while the list has room (the
+    /// event is written to the first free slot either way, and counted only if kept). Returns `false`
+    /// if the list was full and an event was dropped.
+    #[inline]
+    pub fn push_if(&mut self, i: usize, e: Event, keep: bool) -> bool {
         let start = i * self.capacity;
         let len = self.len[i] as usize;
         if len < self.capacity {
-            if len == 0 || e.time < self.slots[start + self.best[i] as usize].time {
-                self.best[i] = len as u8;
-            }
+            let best = self.best[i];
+            let earlier = (len == 0) | (e.time < self.slots[start + best as usize].time);
             self.slots[start + len] = e;
-            self.len[i] += 1;
+            self.best[i] = std::hint::select_unpredictable(keep & earlier, len as u8, best);
+            self.len[i] += keep as u8;
             return true;
         }
+        !keep || self.push_full(i, e)
+    }
+
+    /// [`push`](Self::push) into a full list: the latest event goes, and the horizon remembers it.
+    #[cold]
+    fn push_full(&mut self, i: usize, e: Event) -> bool {
+        let start = i * self.capacity;
+        let len = self.len[i] as usize;
         let list = &mut self.slots[start..start + len];
         let latest = (0..len)
             .max_by(|&a, &b| list[a].time.total_cmp(&list[b].time))
@@ -261,7 +277,44 @@ pub trait EventQueue {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Cbt {
     n: usize,
-    nodes: Vec<(f64, u32)>,
+    nodes: Vec<Entry>,
+}
+
+/// A (time, leaf) pair whose order is that of [`winner`], with the time as an integer: its bits
+/// mapped to an unsigned integer of the same order. A match of the tree is then integer compares
+/// and conditional moves, with no branch to mispredict (a floating-point select compiles to a
+/// branch on x86-64, and so does one on a 128-bit integer).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+struct Entry {
+    key: u64,
+    leaf: u32,
+}
+
+impl Entry {
+    const SIGN: u64 = 1 << 63;
+
+    #[inline]
+    fn new(time: f64, leaf: u32) -> Self {
+        // + 0.0 turns −0 into +0, which `<` does not tell apart; then positive times get the sign bit
+        // set and negative ones are flipped whole, so the integer order is the order of the times
+        let bits = (time + 0.0).to_bits();
+        let key = bits ^ (((bits as i64 >> 63) as u64) | Self::SIGN);
+        Entry { key, leaf }
+    }
+
+    #[inline]
+    fn time(self) -> f64 {
+        f64::from_bits(self.key ^ ((self.key >> 63).wrapping_sub(1) | Self::SIGN))
+    }
+
+    #[inline]
+    fn earlier(self, o: Entry) -> Entry {
+        let take = (o.key < self.key) | ((o.key == self.key) & (o.leaf < self.leaf));
+        Entry {
+            key: std::hint::select_unpredictable(take, o.key, self.key),
+            leaf: std::hint::select_unpredictable(take, o.leaf, self.leaf),
+        }
+    }
 }
 
 impl EventQueue for Cbt {
@@ -270,23 +323,26 @@ impl EventQueue for Cbt {
             n >= 1 && n < u32::MAX as usize,
             "a CBT needs between 1 and 2³² − 1 leaves"
         );
-        let mut nodes = vec![(f64::INFINITY, 0u32); 2 * n];
+        let mut nodes = vec![Entry::new(f64::INFINITY, 0); 2 * n];
         for leaf in 0..n {
-            nodes[n + leaf].1 = leaf as u32;
+            nodes[n + leaf] = Entry::new(f64::INFINITY, leaf as u32);
         }
         for k in (1..n).rev() {
-            nodes[k] = winner(nodes[2 * k], nodes[2 * k + 1]);
+            nodes[k] = nodes[2 * k].earlier(nodes[2 * k + 1]);
         }
         Cbt { n, nodes }
     }
 
+    /// Replays the matches from `leaf` to the root. The winner climbs in a register and meets only
+    /// the sibling at each level.
     #[inline]
     fn set(&mut self, leaf: usize, time: f64) {
         let mut k = self.n + leaf;
-        self.nodes[k].0 = time;
+        let mut w = Entry::new(time, leaf as u32);
+        self.nodes[k] = w;
         while k > 1 {
+            w = w.earlier(self.nodes[k ^ 1]);
             k /= 2;
-            let w = winner(self.nodes[2 * k], self.nodes[2 * k + 1]);
             // Nothing above a node whose winner is unchanged can change.
             if w == self.nodes[k] {
                 break;
@@ -297,12 +353,12 @@ impl EventQueue for Cbt {
 
     #[inline]
     fn peek(&mut self) -> (usize, f64) {
-        let (t, leaf) = self.nodes[1];
-        (leaf as usize, t)
+        let root = self.nodes[1];
+        (root.leaf as usize, root.time())
     }
 
     fn heap_bytes(&self) -> usize {
-        self.nodes.capacity() * std::mem::size_of::<(f64, u32)>()
+        self.nodes.capacity() * std::mem::size_of::<Entry>()
     }
 }
 

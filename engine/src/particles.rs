@@ -36,8 +36,8 @@ pub struct Particle {
     /// Number of velocity changes so far; an event predicted with another disk stores this number and
     /// is stale once it changed.
     pub counter: u32,
-    /// Index of the algorithm cell the disk belongs to (its centre's cell, kept logically).
-    pub cell: u32,
+    /// Column and row of the algorithm cell the disk belongs to (its centre's cell, kept logically).
+    pub cell: [u32; 2],
     /// Index into the species table.
     pub species: u32,
 }

@@ -26,16 +26,23 @@ use crate::vec2::Vec2;
 /// ```
 #[inline]
 pub fn pair_time(r: Vec2, v: Vec2, sigma: f64) -> Option<f64> {
+    let (t, meets) = contact_time(r, v, sigma);
+    meets.then_some(t)
+}
+
+/// [`pair_time`] without branches, for the event loop: the time, and whether the disks meet at all
+/// (the time means nothing when they do not).
+///
+/// Whether a pair approaches is a coin toss, so a branch on it is mispredicted half the time; the
+/// square root and the division cost less than that, and the caller keeps or drops the result with
+/// a conditional move.
+#[inline]
+pub fn contact_time(r: Vec2, v: Vec2, sigma: f64) -> (f64, bool) {
     let b = r.dot(v);
-    if b >= 0.0 {
-        return None;
-    }
     let gap = r.norm2() - sigma * sigma;
     let delta = b * b - v.norm2() * gap;
-    if delta <= 0.0 {
-        return None;
-    }
-    Some((gap / (-b + delta.sqrt())).max(0.0))
+    let t = (gap / (-b + delta.max(0.0).sqrt())).max(0.0);
+    (t, (b < 0.0) & (delta > 0.0))
 }
 
 /// Time until two disks at separation `r` with relative velocity `v`, closer than `radius`, reach
@@ -80,13 +87,10 @@ pub fn pair_exit_time(r: Vec2, v: Vec2, radius: f64) -> Option<f64> {
 /// ```
 #[inline]
 pub fn linear_exit_time(x: f64, v: f64, lo: f64, hi: f64) -> Option<(f64, bool)> {
-    if v > 0.0 {
-        Some((((hi - x) / v).max(0.0), true))
-    } else if v < 0.0 {
-        Some((((lo - x) / v).max(0.0), false))
-    } else {
-        None
-    }
+    // the side is a select, not a branch: the sign of a velocity is a coin toss
+    let upper = v > 0.0;
+    let level = std::hint::select_unpredictable(upper, hi, lo);
+    (v != 0.0).then(|| (((level - x) / v).max(0.0), upper))
 }
 
 /// Time to rise a height `d > 0` with upward speed `v` under gravity `g > 0`, if that height is reached.

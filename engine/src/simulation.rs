@@ -12,7 +12,7 @@ use crate::flight::{Flight, Free};
 use crate::observe::{Contact, Observer};
 use crate::particles::{Particle, Species};
 use crate::potential::{PairPotential, Steps};
-use crate::prediction::{linear_exit_time, pair_time};
+use crate::prediction::{contact_time, linear_exit_time};
 use crate::vec2::Vec2;
 use crate::walls::{Side, Wall, Walls, profile_temperature, validate_profiles};
 use rand::SeedableRng;
@@ -162,6 +162,8 @@ pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt> {
     /// Temperatures along profiled walls (see [`Scene::profiles`]).
     profiles: [Vec<f64>; 4],
     l: [f64; 2],
+    /// Whether each axis is periodic (from `walls`, kept apart for the hot path).
+    periodic: [bool; 2],
     species: Vec<Species>,
     /// Contact distance of the hard core for each species pair, row-major (0 for a pair without one).
     contact: Vec<f64>,
@@ -311,13 +313,13 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 }
             }
             let cell = cells.locate(r);
-            cells.insert(i, cell);
+            cells.insert(i, cells.index(cell));
             particles.push(Particle {
                 r,
                 v: d.v,
                 t: 0.0,
                 counter: 0,
-                cell: cell as u32,
+                cell,
                 species: d.species as u32,
             });
         }
@@ -326,6 +328,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             walls: scene.walls,
             profiles: scene.profiles.clone(),
             l,
+            periodic,
             species: scene.species.clone(),
             contact,
             steps,
@@ -548,7 +551,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     fn cross<O: Observer>(&mut self, i: usize, side: Side, obs: &mut O) {
         self.advance(i, obs);
         let (axis, upper) = (side.axis(), side.is_upper());
-        let old = self.particles[i].cell as usize;
+        let old = self.particles[i].cell;
         let (new, wraps) = self
             .cells
             .across(old, axis, upper)
@@ -557,19 +560,19 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             let shift = if upper { -self.l[axis] } else { self.l[axis] };
             *self.particles[i].r.get_mut(axis) += shift;
         }
-        self.cells.remove(i, old);
-        self.cells.insert(i, new);
-        self.particles[i].cell = new as u32;
+        self.cells.remove(i, self.cells.index(old));
+        self.cells.insert(i, self.cells.index(new));
+        self.particles[i].cell = new;
         self.counters.crossings += 1;
-        let c = self.cells.coords(new);
-        let ahead = if upper { 1 } else { -1 };
-        for side_step in -1..=1 {
-            let (dx, dy) = if axis == 0 {
-                (ahead, side_step)
-            } else {
-                (side_step, ahead)
-            };
-            if let Some(nb) = self.cells.offset(c, dx, dy) {
+        // the row (or column) of three cells beyond the new one
+        let ahead = self.cells.steps_along(axis, new[axis])[if upper { 2 } else { 0 }];
+        if let Some(ahead) = ahead {
+            for beside in self.cells.steps_along(1 - axis, new[1 - axis]).into_iter().flatten() {
+                let nb = if axis == 0 {
+                    self.cells.neighbour(ahead, beside)
+                } else {
+                    self.cells.neighbour(beside, ahead)
+                };
                 self.predict_with_cell(i, nb.cell, nb.shift, None);
             }
         }
@@ -592,12 +595,12 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// Predicts every event of `i` in its neighbourhood (own cell and the eight around it), plus its
     /// next boundary (cell side or wall). `skip` is a partner known not to be met first.
     fn predict_all(&mut self, i: usize, skip: Option<usize>) {
-        let c = self.cells.coords(self.particles[i].cell as usize);
-        for dy in -1..=1 {
-            for dx in -1..=1 {
-                if let Some(nb) = self.cells.offset(c, dx, dy) {
-                    self.predict_with_cell(i, nb.cell, nb.shift, skip);
-                }
+        let c = self.particles[i].cell;
+        let (xs, ys) = (self.cells.steps_along(0, c[0]), self.cells.steps_along(1, c[1]));
+        for y in ys.into_iter().flatten() {
+            for x in xs.into_iter().flatten() {
+                let nb = self.cells.neighbour(x, y);
+                self.predict_with_cell(i, nb.cell, nb.shift, skip);
             }
         }
         self.predict_boundary(i);
@@ -621,18 +624,16 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             let (rk, vk) = flight.advance(pk.r, pk.v, now - pk.t);
             let pair = row + pk.species as usize;
             let (r, v) = (pi.r - (rk + shift), pi.v - vk);
-            let next = match steps.get(pair) {
-                Some(Some(st)) => st.next_time(r, v),
-                _ => pair_time(r, v, contact[pair]),
+            let (dt, meets) = match steps.get(pair) {
+                Some(Some(st)) => st.next_time(r, v).map_or((0.0, false), |t| (t, true)),
+                _ => contact_time(r, v, contact[pair]),
             };
-            if let Some(dt) = next {
-                let target = Target::Disk {
-                    partner: k as u32,
-                    counter: pk.counter,
-                };
-                if !lists.push(i, Event::new(now + dt, target)) {
-                    *overflows += 1;
-                }
+            let target = Target::Disk {
+                partner: k as u32,
+                counter: pk.counter,
+            };
+            if !lists.push_if(i, Event::new(now + dt, target), meets) {
+                *overflows += 1;
             }
         });
     }
@@ -641,13 +642,14 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// wall, that side's level is where the disk's rim touches the wall.
     fn predict_boundary(&mut self, i: usize) {
         let p = self.particles[i];
-        let c = self.cells.coords(p.cell as usize);
-        let mut best: Option<(f64, Side, bool)> = None;
+        let c = p.cell;
+        // per axis: time to the exit, whether through the upper side, whether that side is a wall
+        let mut exits = [(f64::INFINITY, false, false); 2];
         for (axis, &ca) in c.iter().enumerate() {
             let (mut lo, mut hi) = self.cells.bounds(axis, ca);
-            let walled = !self.walls.periodic_axis(axis);
+            let walled = !self.periodic[axis];
             let at_lo = walled && ca == 0;
-            let at_hi = walled && ca + 1 == self.cells.m[axis];
+            let at_hi = walled && ca as usize + 1 == self.cells.m[axis];
             if at_lo {
                 lo = self.wall_level(i, Side::of(axis, false));
             }
@@ -659,13 +661,15 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             } else {
                 self.flight.exit_time_y(p.r.y, p.v.y, lo, hi)
             };
-            if let Some((dt, upper)) = exit
-                && best.is_none_or(|(t, _, _)| dt < t)
-            {
-                best = Some((dt, Side::of(axis, upper), if upper { at_hi } else { at_lo }));
+            if let Some((dt, upper)) = exit {
+                exits[axis] = (dt, upper, if upper { at_hi } else { at_lo });
             }
         }
-        if let Some((dt, side, wall)) = best {
+        // x on a tie, as a select: which axis comes first is a coin toss
+        let y_first = exits[1].0 < exits[0].0;
+        let (dt, upper, wall) = std::hint::select_unpredictable(y_first, exits[1], exits[0]);
+        if dt < f64::INFINITY {
+            let side = Side::of(usize::from(y_first), upper);
             let target = if wall {
                 Target::Wall(side)
             } else {
@@ -697,7 +701,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     #[inline]
     fn nearest_image(&self, mut r: Vec2) -> Vec2 {
         for a in 0..2 {
-            if self.walls.periodic_axis(a) {
+            if self.periodic[a] {
                 let x = r.get_mut(a);
                 *x -= self.l[a] * (*x / self.l[a]).round();
             }
@@ -891,18 +895,12 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     fn for_each_close_pair(&self, mut f: impl FnMut(usize, usize, Vec2)) {
         for i in 0..self.len() {
             let (ri, _) = self.state(i);
-            let c = self.cells.coords(self.particles[i].cell as usize);
-            for dy in -1..=1 {
-                for dx in -1..=1 {
-                    let Some(nb) = self.cells.offset(c, dx, dy) else {
-                        continue;
-                    };
-                    self.cells.for_each_in(nb.cell, |k| {
-                        if k > i {
-                            f(i, k, ri - self.state(k).0 - nb.shift);
-                        }
-                    });
-                }
+            for nb in self.cells.neighbourhood(self.particles[i].cell) {
+                self.cells.for_each_in(nb.cell, |k| {
+                    if k > i {
+                        f(i, k, ri - self.state(k).0 - nb.shift);
+                    }
+                });
             }
         }
     }
