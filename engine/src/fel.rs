@@ -82,8 +82,12 @@ impl Event {
 /// Largest disk index the packed events can name.
 pub const MAX_DISKS: usize = CODE_BASE as usize;
 
-/// The lists L_i of all disks in one flat array, `capacity` slots per disk, each list unsorted with
-/// its earliest entry tracked.
+/// The lists L_i of all disks in one flat array, each list unsorted with its earliest entry tracked.
+///
+/// Disk i owns a block of `capacity + 1` consecutive 16-byte slots: the first is the list's header
+/// (its length, the position of its earliest event, and its horizon, see below), the others hold the
+/// events. Everything an operation on L_i reads is then in the first one or two cache lines of the
+/// block, as lists are short; a header kept in separate arrays cost a cache miss of its own.
 ///
 /// A list that is full drops its latest event (the new one or a stored one) and remembers the time of
 /// the earliest event dropped so far, its *horizon*. When the horizon becomes the disk's next event,
@@ -95,9 +99,18 @@ pub const MAX_DISKS: usize = CODE_BASE as usize;
 pub struct EventLists {
     capacity: usize,
     slots: Vec<Event>,
-    len: Vec<u8>,
-    best: Vec<u8>,
-    horizon: Vec<f64>,
+}
+
+/// The header of a list, stored in the first slot of its block: the horizon in the time field, the
+/// length in the code and the position of the earliest event in the counter.
+impl Event {
+    const fn header(horizon: f64, len: u32, best: u32) -> Event {
+        Event {
+            time: horizon,
+            code: len,
+            counter: best,
+        }
+    }
 }
 
 impl EventLists {
@@ -110,14 +123,11 @@ impl EventLists {
             (1..=255).contains(&capacity),
             "list capacity must be 1 … 255"
         );
-        let placeholder = Event::new(f64::INFINITY, Target::Repredict);
-        EventLists {
-            capacity,
-            slots: vec![placeholder; n * capacity],
-            len: vec![0; n],
-            best: vec![0; n],
-            horizon: vec![f64::INFINITY; n],
+        let mut slots = vec![Event::new(f64::INFINITY, Target::Repredict); n * (capacity + 1)];
+        for i in 0..n {
+            slots[i * (capacity + 1)] = Event::header(f64::INFINITY, 0, 0);
         }
+        EventLists { capacity, slots }
     }
 
     /// Slots per disk.
@@ -125,21 +135,28 @@ impl EventLists {
         self.capacity
     }
 
+    /// Position of the header of disk `i`'s block; its events follow it.
+    #[inline]
+    fn base(&self, i: usize) -> usize {
+        i * (self.capacity + 1)
+    }
+
     #[inline]
     fn list(&self, i: usize) -> &[Event] {
-        let start = i * self.capacity;
-        &self.slots[start..start + self.len[i] as usize]
+        let b = self.base(i);
+        &self.slots[b + 1..b + 1 + self.slots[b].code as usize]
     }
 
     /// Time of the earliest event of disk `i` (its horizon included), +∞ if none.
     #[inline]
     pub fn min_time(&self, i: usize) -> f64 {
-        let listed = if self.len[i] == 0 {
+        let h = self.slots[self.base(i)];
+        let listed = if h.code == 0 {
             f64::INFINITY
         } else {
-            self.slots[i * self.capacity + self.best[i] as usize].time
+            self.slots[self.base(i) + 1 + h.counter as usize].time
         };
-        listed.min(self.horizon[i])
+        listed.min(h.time)
     }
 
     /// Adds an event for disk `i`; returns `false` if the list was full and an event was dropped.
@@ -153,14 +170,14 @@ impl EventLists {
     /// if the list was full and an event was dropped.
     #[inline]
     pub fn push_if(&mut self, i: usize, e: Event, keep: bool) -> bool {
-        let start = i * self.capacity;
-        let len = self.len[i] as usize;
+        let b = self.base(i);
+        let h = self.slots[b];
+        let len = h.code as usize;
         if len < self.capacity {
-            let best = self.best[i];
-            let earlier = (len == 0) | (e.time < self.slots[start + best as usize].time);
-            self.slots[start + len] = e;
-            self.best[i] = std::hint::select_unpredictable(keep & earlier, len as u8, best);
-            self.len[i] += keep as u8;
+            let earlier = (len == 0) | (e.time < self.slots[b + 1 + h.counter as usize].time);
+            self.slots[b + 1 + len] = e;
+            let best = std::hint::select_unpredictable(keep & earlier, len as u32, h.counter);
+            self.slots[b] = Event::header(h.time, h.code + keep as u32, best);
             return true;
         }
         !keep || self.push_full(i, e)
@@ -169,22 +186,22 @@ impl EventLists {
     /// [`push`](Self::push) into a full list: the latest event goes, and the horizon remembers it.
     #[cold]
     fn push_full(&mut self, i: usize, e: Event) -> bool {
-        let start = i * self.capacity;
-        let len = self.len[i] as usize;
-        let list = &mut self.slots[start..start + len];
-        let latest = (0..len)
+        let b = self.base(i);
+        let list = &mut self.slots[b + 1..b + 1 + self.capacity];
+        let latest = (0..list.len())
             .max_by(|&a, &b| list[a].time.total_cmp(&list[b].time))
             .unwrap_or(0);
         if e.time >= list[latest].time {
-            self.horizon[i] = self.horizon[i].min(e.time);
+            self.slots[b].time = self.slots[b].time.min(e.time);
         } else {
-            self.horizon[i] = self.horizon[i].min(list[latest].time);
-            list[latest] = e;
+            let dropped = std::mem::replace(&mut list[latest], e).time;
+            self.slots[b].time = self.slots[b].time.min(dropped);
             self.rescan(i);
         }
         false
     }
 
+    /// Finds the earliest listed event of disk `i` again.
     fn rescan(&mut self, i: usize) {
         let list = self.list(i);
         let mut best = 0;
@@ -193,48 +210,42 @@ impl EventLists {
                 best = k;
             }
         }
-        self.best[i] = best as u8;
+        let b = self.base(i);
+        self.slots[b].counter = best as u32;
     }
 
     /// Removes and returns the earliest event of disk `i` (a [`Target::Repredict`] at the horizon if
     /// that comes first).
     #[inline]
     pub fn pop_min(&mut self, i: usize) -> Option<Event> {
-        let len = self.len[i] as usize;
-        if self.horizon[i] < f64::INFINITY
-            && (len == 0 || self.horizon[i] <= self.min_time_listed(i))
-        {
-            let t = std::mem::replace(&mut self.horizon[i], f64::INFINITY);
-            return Some(Event::new(t, Target::Repredict));
+        let b = self.base(i);
+        let h = self.slots[b];
+        let len = h.code as usize;
+        let first = b + 1 + h.counter as usize;
+        if h.time < f64::INFINITY && (len == 0 || h.time <= self.slots[first].time) {
+            self.slots[b].time = f64::INFINITY;
+            return Some(Event::new(h.time, Target::Repredict));
         }
         if len == 0 {
             return None;
         }
-        let start = i * self.capacity;
-        let b = start + self.best[i] as usize;
-        let e = self.slots[b];
-        self.slots[b] = self.slots[start + len - 1];
-        self.len[i] -= 1;
+        let e = self.slots[first];
+        self.slots[first] = self.slots[b + len];
+        self.slots[b].code -= 1;
         self.rescan(i);
         Some(e)
-    }
-
-    #[inline]
-    fn min_time_listed(&self, i: usize) -> f64 {
-        self.slots[i * self.capacity + self.best[i] as usize].time
     }
 
     /// Empties the list of disk `i` (and forgets its horizon).
     #[inline]
     pub fn clear(&mut self, i: usize) {
-        self.len[i] = 0;
-        self.best[i] = 0;
-        self.horizon[i] = f64::INFINITY;
+        let b = self.base(i);
+        self.slots[b] = Event::header(f64::INFINITY, 0, 0);
     }
 
     /// Number of events listed for disk `i`.
     pub fn len(&self, i: usize) -> usize {
-        self.len[i] as usize
+        self.slots[self.base(i)].code as usize
     }
 
     /// The events of disk `i`, in no order (the horizon is not among them).
@@ -244,19 +255,18 @@ impl EventLists {
 
     /// Shifts every time by −`dt` (clock rebasing).
     pub fn shift(&mut self, dt: f64) {
-        for i in 0..self.len.len() {
-            let start = i * self.capacity;
-            for e in &mut self.slots[start..start + self.len[i] as usize] {
+        for block in self.slots.chunks_exact_mut(self.capacity + 1) {
+            let len = block[0].code as usize;
+            block[0].time -= dt;
+            for e in &mut block[1..1 + len] {
                 e.time -= dt;
             }
-            self.horizon[i] -= dt;
         }
     }
 
     /// Bytes of heap memory held.
     pub fn heap_bytes(&self) -> usize {
-        // per disk: its slots, plus len (u8), best (u8) and horizon (f64)
-        self.slots.capacity() * std::mem::size_of::<Event>() + self.len.capacity() * (1 + 1 + 8)
+        self.slots.capacity() * std::mem::size_of::<Event>()
     }
 }
 

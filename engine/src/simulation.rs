@@ -5,7 +5,7 @@
 //! and put the new local minima back into the queue (5).
 use serde::{Deserialize, Serialize};
 
-use crate::cells::Cells;
+use crate::cells::{Cells, Neighbour};
 use crate::error::InputError;
 use crate::fel::{Cbt, Event, EventLists, EventQueue, MAX_DISKS, Target};
 use crate::flight::{Flight, Free};
@@ -185,6 +185,9 @@ pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt> {
     closest_contact2: f64,
     tally: [WallTally; 4],
     events_since_rebase: u64,
+    /// Scratch: the disks near the one being predicted for, with their periodic shifts.
+    #[serde(skip)]
+    near: Vec<(u32, Vec2)>,
 }
 
 impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
@@ -346,6 +349,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             closest_contact2: f64::INFINITY,
             tally: [WallTally::default(); 4],
             events_since_rebase: 0,
+            near: Vec::new(),
         };
         let closest = sim.min_contact_ratio();
         if closest < 1.0 - 1e-12 {
@@ -556,6 +560,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             .cells
             .across(old, axis, upper)
             .expect("a crossing has a cell beyond");
+        self.near.clear();
         if wraps {
             let shift = if upper { -self.l[axis] } else { self.l[axis] };
             *self.particles[i].r.get_mut(axis) += shift;
@@ -573,9 +578,10 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 } else {
                     self.cells.neighbour(beside, ahead)
                 };
-                self.predict_with_cell(i, nb.cell, nb.shift, None);
+                self.gather(i, nb, None);
             }
         }
+        self.predict_near(i);
         self.predict_boundary(i);
         self.queue.set(i, self.lists.min_time(i));
     }
@@ -597,30 +603,43 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     fn predict_all(&mut self, i: usize, skip: Option<usize>) {
         let c = self.particles[i].cell;
         let (xs, ys) = (self.cells.steps_along(0, c[0]), self.cells.steps_along(1, c[1]));
+        self.near.clear();
         for y in ys.into_iter().flatten() {
             for x in xs.into_iter().flatten() {
-                let nb = self.cells.neighbour(x, y);
-                self.predict_with_cell(i, nb.cell, nb.shift, skip);
+                self.gather(i, self.cells.neighbour(x, y), skip);
             }
         }
+        self.predict_near(i);
         self.predict_boundary(i);
     }
 
-    /// Predicts the collisions of `i` (already at the present) with the disks of `cell`, seen through
-    /// the periodic `shift`.
+    /// Adds the disks of a neighbouring cell (but not `i` or `skip`) to the candidates in `near`.
     #[inline]
-    fn predict_with_cell(&mut self, i: usize, cell: usize, shift: Vec2, skip: Option<usize>) {
+    fn gather(&mut self, i: usize, nb: Neighbour, skip: Option<usize>) {
+        let near = &mut self.near;
+        self.cells.for_each_in(nb.cell, |k| {
+            if k != i && Some(k) != skip {
+                near.push((k as u32, nb.shift));
+            }
+        });
+    }
+
+    /// Predicts the collisions of `i` (already at the present) with the candidates in `near`, each
+    /// seen through its periodic shift.
+    ///
+    /// The candidates are gathered first, so that this loop carries no dependence from one disk to
+    /// the next but the list's header: the loads of the partners and the square roots and divisions
+    /// of eq 19 overlap, instead of waiting behind the end of each cell's linked list.
+    #[inline]
+    fn predict_near(&mut self, i: usize) {
         let pi = self.particles[i];
         let ns = self.species.len();
         let row = pi.species as usize * ns;
-        let (particles, lists, cells) = (&self.particles, &mut self.lists, &self.cells);
+        let (particles, lists) = (&self.particles, &mut self.lists);
         let (now, flight, contact, steps) = (self.now, self.flight, &self.contact, &self.steps);
         let overflows = &mut self.counters.overflows;
-        cells.for_each_in(cell, |k| {
-            if k == i || Some(k) == skip {
-                return;
-            }
-            let pk = &particles[k];
+        for &(k, shift) in &self.near {
+            let pk = &particles[k as usize];
             let (rk, vk) = flight.advance(pk.r, pk.v, now - pk.t);
             let pair = row + pk.species as usize;
             let (r, v) = (pi.r - (rk + shift), pi.v - vk);
@@ -629,13 +648,13 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 _ => contact_time(r, v, contact[pair]),
             };
             let target = Target::Disk {
-                partner: k as u32,
+                partner: k,
                 counter: pk.counter,
             };
             if !lists.push_if(i, Event::new(now + dt, target), meets) {
                 *overflows += 1;
             }
-        });
+        }
     }
 
     /// Predicts when `i` (at the present) leaves its cell, and whether through a wall: in a cell at a
