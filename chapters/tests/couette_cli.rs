@@ -172,7 +172,17 @@ fn same_strain_runs_the_second_system_at_the_first_ones_epsilon() {
 fn a_saved_couette_run_resumes_bit_for_bit() {
     let bin = env!("CARGO_BIN_EXE_couette");
     let dir = tempfile::tempdir().unwrap();
-    let args = ["--n", "2539", "--runs", "1", "--blocks", "4"];
+    // long enough (about 3 s here) that the interrupt lands in the middle however fast the engine
+    let args = [
+        "--n",
+        "2539",
+        "--runs",
+        "1",
+        "--blocks",
+        "4",
+        "--collisions",
+        "1000000",
+    ];
     let whole = quick(bin, &args, &dir.path().join("whole"));
     let ckpt = dir.path().join("c.ckpt");
     let child = std::process::Command::new(bin)
@@ -182,8 +192,7 @@ fn a_saved_couette_run_resumes_bit_for_bit() {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    // the quick run takes about a second on this machine: this lands in its middle
-    std::thread::sleep(std::time::Duration::from_millis(400));
+    std::thread::sleep(std::time::Duration::from_millis(800));
     let _ = std::process::Command::new("kill")
         .args(["-INT", &child.id().to_string()])
         .status();

@@ -137,6 +137,25 @@ impl Cells {
         }
     }
 
+    /// Every disk, cell by cell in index order (row by row): the storage order that keeps
+    /// neighbours in space close in memory (see [`crate::reorder`]).
+    pub fn disks_in_cell_order(&self) -> Vec<u32> {
+        let mut order = Vec::with_capacity(self.next.len());
+        for cell in 0..self.head.len() {
+            self.for_each_in(cell, |k| order.push(k as u32));
+        }
+        order
+    }
+
+    /// Empties every cell and puts disk k in `cell_of(k)` for every k, so that each list runs in
+    /// increasing k.
+    pub fn refill(&mut self, mut cell_of: impl FnMut(usize) -> usize) {
+        self.head.fill(NONE);
+        for k in (0..self.next.len()).rev() {
+            self.insert(k, cell_of(k));
+        }
+    }
+
     /// Calls `f` for every disk in `cell`.
     #[inline]
     pub fn for_each_in(&self, cell: usize, mut f: impl FnMut(usize)) {
@@ -148,27 +167,23 @@ impl Cells {
     }
 
     /// The coordinates at offsets −1, 0 and +1 from `c` along `axis`, each with the shift to add to
-    /// positions seen across a periodic boundary; `None` past a wall. The neighbourhood of a cell is
-    /// the product of the two axes' triples (see [`Cells::neighbour`]).
+    /// positions seen across a periodic boundary; those past a wall are left out. The neighbourhood
+    /// of a cell is the product of the two axes' lines (see [`Cells::neighbour`]).
     #[inline]
-    pub fn steps_along(&self, axis: usize, c: u32) -> [Option<(u32, f64)>; 3] {
+    pub fn line_through(&self, axis: usize, c: u32) -> Line {
         let last = self.m[axis] as u32 - 1;
         let (periodic, l) = (self.periodic[axis], self.l[axis]);
-        let below = if c > 0 {
-            Some((c - 1, 0.0))
-        } else {
-            periodic.then_some((last, -l))
-        };
-        let above = if c < last {
-            Some((c + 1, 0.0))
-        } else {
-            periodic.then_some((0, l))
-        };
-        [below, Some((c, 0.0)), above]
+        let below = if c > 0 { (c - 1, 0.0) } else { (last, -l) };
+        let above = if c < last { (c + 1, 0.0) } else { (0, l) };
+        Line {
+            steps: [below, (c, 0.0), above],
+            first: usize::from(c == 0 && !periodic),
+            end: 3 - usize::from(c == last && !periodic),
+        }
     }
 
     /// The cell at column `x` and row `y`, each a coordinate with its shift from
-    /// [`steps_along`](Self::steps_along).
+    /// [`line_through`](Self::line_through).
     #[inline]
     pub fn neighbour(&self, x: (u32, f64), y: (u32, f64)) -> Neighbour {
         Neighbour {
@@ -179,10 +194,9 @@ impl Cells {
 
     /// The own cell of `c` and the (up to) eight around it, row by row from below.
     pub fn neighbourhood(&self, c: [u32; 2]) -> impl Iterator<Item = Neighbour> + '_ {
-        let (xs, ys) = (self.steps_along(0, c[0]), self.steps_along(1, c[1]));
+        let (xs, ys) = (self.line_through(0, c[0]), self.line_through(1, c[1]));
         ys.into_iter()
-            .flatten()
-            .flat_map(move |y| xs.into_iter().flatten().map(move |x| self.neighbour(x, y)))
+            .flat_map(move |y| xs.into_iter().map(move |x| self.neighbour(x, y)))
     }
 
     /// Coordinates reached by leaving cell `c` through its side on `axis` (`upper` or lower), and
@@ -204,5 +218,43 @@ impl Cells {
             (c[axis] + m - 1) % m
         };
         Some((c, wraps))
+    }
+}
+
+/// The coordinates next to a cell along one axis, in increasing order: below, itself, above (see
+/// [`Cells::line_through`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Line {
+    steps: [(u32, f64); 3],
+    first: usize,
+    end: usize,
+}
+
+impl Line {
+    /// The coordinates with their periodic shifts.
+    #[inline]
+    pub fn steps(&self) -> &[(u32, f64)] {
+        &self.steps[self.first..self.end]
+    }
+
+    /// The coordinate beyond the cell on the upper or lower side, `None` past a wall.
+    #[inline]
+    pub fn beyond(&self, upper: bool) -> Option<(u32, f64)> {
+        if upper {
+            (self.end == 3).then_some(self.steps[2])
+        } else {
+            (self.first == 0).then_some(self.steps[0])
+        }
+    }
+}
+
+impl IntoIterator for Line {
+    type Item = (u32, f64);
+    type IntoIter = std::iter::Take<std::iter::Skip<std::array::IntoIter<(u32, f64), 3>>>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.steps
+            .into_iter()
+            .skip(self.first)
+            .take(self.end - self.first)
     }
 }

@@ -253,6 +253,20 @@ impl EventLists {
         self.list(i)
     }
 
+    /// Renumbers the disks: the list of new disk s is the list of old disk `order[s]`, and every
+    /// partner named in an event is renamed by `renamed` (old index → new).
+    pub fn renumber(&mut self, order: &[u32], renamed: &[u32]) {
+        crate::reorder::permute_chunks(&mut self.slots, self.capacity + 1, order);
+        for block in self.slots.chunks_exact_mut(self.capacity + 1) {
+            let len = block[0].code as usize;
+            for e in &mut block[1..1 + len] {
+                if e.code < CODE_BASE {
+                    e.code = renamed[e.code as usize];
+                }
+            }
+        }
+    }
+
     /// Shifts every time by −`dt` (clock rebasing).
     pub fn shift(&mut self, dt: f64) {
         for block in self.slots.chunks_exact_mut(self.capacity + 1) {

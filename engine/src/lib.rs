@@ -33,6 +33,7 @@ pub mod observe;
 pub mod particles;
 pub mod potential;
 pub mod prediction;
+mod reorder;
 pub mod rods;
 pub mod simulation;
 pub mod soft;

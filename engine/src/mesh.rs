@@ -473,7 +473,9 @@ impl<F: Flight> Mesh<F> {
                 share: 0.0,
             })
             .collect();
-        let home = sim.particles().iter().map(|p| grid.cell_of(p.r)).collect();
+        let home = (0..sim.len())
+            .map(|i| grid.cell_of(sim.particle(i).r))
+            .collect();
         Ok(Mesh {
             flight: sim.flight(),
             bodies,

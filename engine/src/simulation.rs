@@ -171,7 +171,12 @@ pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt> {
     steps: Vec<Option<Steps>>,
     /// Potential energy of the stepped potentials, kept up to date at every step crossing.
     well_energy: f64,
+    /// The disks in storage order: cell order, renewed at every rebase (see [`crate::reorder`]).
     particles: Vec<Particle>,
+    /// The index each stored disk was given (its name at the interface), by storage slot.
+    ids: Vec<u32>,
+    /// The storage slot of each disk, by index: the inverse of `ids`.
+    slots: Vec<u32>,
     lists: EventLists,
     cells: Cells,
     queue: Q,
@@ -337,6 +342,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             steps,
             well_energy: 0.0,
             particles,
+            ids: (0..n as u32).collect(),
+            slots: (0..n as u32).collect(),
             lists: EventLists::new(n, scene.list_capacity),
             cells,
             queue: Q::with_leaves(n + scene.timers),
@@ -360,6 +367,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             ));
         }
         sim.well_energy = sim.stepped_energy();
+        sim.sort_by_cell();
         for i in 0..n {
             sim.predict_all(i, None);
             sim.queue.set(i, sim.lists.min_time(i));
@@ -409,15 +417,15 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                         continue;
                     }
                     self.collide(i, j, obs);
-                    Outcome::Collision(i, j)
+                    Outcome::Collision(self.id(i), self.id(j))
                 }
                 Target::Wall(side) => {
                     self.hit_wall(i, side, obs);
-                    Outcome::Wall(i, side)
+                    Outcome::Wall(self.id(i), side)
                 }
                 Target::Cross(side) => {
                     self.cross(i, side, obs);
-                    Outcome::Crossing(i)
+                    Outcome::Crossing(self.id(i))
                 }
                 Target::Repredict => {
                     self.advance(i, obs);
@@ -487,8 +495,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         // energy gained by i: dp·(v_i + v_i')/2
         let de = 0.5 * dp.dot(pi.v + self.particles[i].v);
         obs.collision(&Contact {
-            i,
-            j,
+            i: self.id(i),
+            j: self.id(j),
             ri: pi.r,
             r,
             dp,
@@ -544,7 +552,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         tally.momentum += dp;
         tally.energy += de;
         self.counters.wall_hits += 1;
-        obs.wall(i, p, side, dp, de);
+        obs.wall(self.ids[i] as usize, p, side, dp, de);
         self.lists.clear(i);
         self.predict_all(i, None);
         self.queue.set(i, self.lists.min_time(i));
@@ -570,9 +578,10 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.particles[i].cell = new;
         self.counters.crossings += 1;
         // the row (or column) of three cells beyond the new one
-        let ahead = self.cells.steps_along(axis, new[axis])[if upper { 2 } else { 0 }];
+        let ahead = self.cells.line_through(axis, new[axis]).beyond(upper);
         if let Some(ahead) = ahead {
-            for beside in self.cells.steps_along(1 - axis, new[1 - axis]).into_iter().flatten() {
+            let line = self.cells.line_through(1 - axis, new[1 - axis]);
+            for &beside in line.steps() {
                 let nb = if axis == 0 {
                     self.cells.neighbour(ahead, beside)
                 } else {
@@ -592,7 +601,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let p = &mut self.particles[i];
         let dt = self.now - p.t;
         if dt > 0.0 {
-            obs.flight(i, p, dt);
+            obs.flight(self.ids[i] as usize, p, dt);
             (p.r, p.v) = self.flight.advance(p.r, p.v, dt);
         }
         p.t = self.now;
@@ -602,10 +611,13 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// next boundary (cell side or wall). `skip` is a partner known not to be met first.
     fn predict_all(&mut self, i: usize, skip: Option<usize>) {
         let c = self.particles[i].cell;
-        let (xs, ys) = (self.cells.steps_along(0, c[0]), self.cells.steps_along(1, c[1]));
+        let (xs, ys) = (
+            self.cells.line_through(0, c[0]),
+            self.cells.line_through(1, c[1]),
+        );
         self.near.clear();
-        for y in ys.into_iter().flatten() {
-            for x in xs.into_iter().flatten() {
+        for &y in ys.steps() {
+            for &x in xs.steps() {
                 self.gather(i, self.cells.neighbour(x, y), skip);
             }
         }
@@ -711,6 +723,18 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         }
     }
 
+    /// The index of the disk in storage slot `i`.
+    #[inline]
+    fn id(&self, i: usize) -> usize {
+        self.ids[i] as usize
+    }
+
+    /// The storage slot of disk `i`.
+    #[inline]
+    fn slot(&self, i: usize) -> usize {
+        self.slots[i] as usize
+    }
+
     #[inline]
     fn mass(&self, i: usize) -> f64 {
         self.species[self.particles[i].species as usize].mass
@@ -741,6 +765,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         }
         self.origin += dt;
         self.now = 0.0;
+        self.sort_by_cell();
         for i in 0..self.particles.len() {
             self.queue.set(i, self.lists.min_time(i));
         }
@@ -749,6 +774,22 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             self.queue.set(n + k, t);
         }
         self.events_since_rebase = 0;
+    }
+
+    /// Renumbers the storage in cell order (see [`crate::reorder`]): particles, their event lists
+    /// and the partners named in them, the cells' lists and the slot tables. The queue's leaves are
+    /// left to the caller (every leaf must be set again).
+    fn sort_by_cell(&mut self) {
+        let order = self.cells.disks_in_cell_order();
+        let renamed = crate::reorder::inverse(&order);
+        crate::reorder::permute_chunks(&mut self.particles, 1, &order);
+        crate::reorder::permute_chunks(&mut self.ids, 1, &order);
+        self.slots = crate::reorder::inverse(&self.ids);
+        self.lists.renumber(&order, &renamed);
+        let (cells, particles) = (&mut self.cells, &self.particles);
+        let index = |k: usize| cells.index(particles[k].cell);
+        let cell_of: Vec<usize> = (0..particles.len()).map(index).collect();
+        cells.refill(|k| cell_of[k]);
     }
 
     /// Schedules timer `k` to go off at absolute time `t` (replacing any earlier setting).
@@ -761,8 +802,9 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// Brings every disk to the present, reporting the flights to `obs` (needed before reading positions
     /// or closing a time average).
     pub fn sync<O: Observer>(&mut self, obs: &mut O) {
+        // in index order, so that what observers add up does not depend on the storage order
         for i in 0..self.particles.len() {
-            self.advance(i, obs);
+            self.advance(self.slot(i), obs);
         }
     }
 
@@ -796,14 +838,14 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.particles.is_empty()
     }
 
-    /// The disks as stored: each exact at its own clock `t` (see [`Simulation::state`]).
-    pub fn particles(&self) -> &[Particle] {
-        &self.particles
+    /// Disk `i` as stored: exact at its own clock `t` (see [`Simulation::state`]).
+    pub fn particle(&self, i: usize) -> &Particle {
+        &self.particles[self.slot(i)]
     }
 
     /// Position and velocity of disk `i` at the present, without moving it.
     pub fn state(&self, i: usize) -> (Vec2, Vec2) {
-        let p = &self.particles[i];
+        let p = self.particle(i);
         self.flight.advance(p.r, p.v, self.now - p.t)
     }
 
@@ -814,7 +856,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
 
     /// Mass and diameter of disk `i`.
     pub fn species_of(&self, i: usize) -> Species {
-        self.species[self.particles[i].species as usize]
+        self.species[self.particle(i).species as usize]
     }
 
     /// Box lengths.
@@ -854,14 +896,9 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.tally
     }
 
-    /// The algorithm cells.
+    /// The algorithm cells (their lists name storage slots, not disk indices).
     pub fn cells(&self) -> &Cells {
         &self.cells
-    }
-
-    /// The per-disk event lists.
-    pub fn event_lists(&self) -> &EventLists {
-        &self.lists
     }
 
     /// Total kinetic energy at the present.
@@ -900,7 +937,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             return shares;
         }
         self.for_each_close_pair(|i, k, r| {
-            let pair = self.particles[i].species as usize * ns + self.particles[k].species as usize;
+            let pair = self.particle(i).species as usize * ns + self.particle(k).species as usize;
             if let Some(st) = &self.steps[pair] {
                 let u = st.energy_of(r, self.state(i).1 - self.state(k).1);
                 shares[i] += 0.5 * u;
@@ -910,12 +947,14 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         shares
     }
 
-    /// Calls `f(i, k, r_i − r_k)` for every pair i < k in neighbouring cells, at the present.
+    /// Calls `f(i, k, r_i − r_k)` for every pair of disks i < k in neighbouring cells, at the
+    /// present.
     fn for_each_close_pair(&self, mut f: impl FnMut(usize, usize, Vec2)) {
         for i in 0..self.len() {
             let (ri, _) = self.state(i);
-            for nb in self.cells.neighbourhood(self.particles[i].cell) {
-                self.cells.for_each_in(nb.cell, |k| {
+            for nb in self.cells.neighbourhood(self.particle(i).cell) {
+                self.cells.for_each_in(nb.cell, |slot| {
+                    let k = self.id(slot);
                     if k > i {
                         f(i, k, ri - self.state(k).0 - nb.shift);
                     }
@@ -942,7 +981,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let ns = self.species.len();
         let mut best = f64::INFINITY;
         self.for_each_close_pair(|i, k, r| {
-            let pair = self.particles[i].species as usize * ns + self.particles[k].species as usize;
+            let pair = self.particle(i).species as usize * ns + self.particle(k).species as usize;
             let sigma = self.contact[pair];
             if sigma > 0.0 {
                 best = best.min(r.norm() / sigma);
@@ -953,7 +992,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
 
     /// Bytes of memory held per disk by the engine's arrays and lists.
     pub fn bytes_per_particle(&self) -> f64 {
-        let fixed = std::mem::size_of::<Particle>() + 8; // particles, and the cells' two link arrays
+        // particles, the cells' two link arrays, and the slot tables
+        let fixed = std::mem::size_of::<Particle>() + 8 + 8;
         let heap = self.lists.heap_bytes() + self.queue.heap_bytes() + 4 * self.cells.len();
         heap as f64 / self.len() as f64 + fixed as f64
     }

@@ -129,7 +129,7 @@ fn structure(sim: &Simulation) -> ([Vec<f64>; 3], f64) {
     let n = sim.len();
     let [lx, ly] = sim.box_size();
     let pos: Vec<(Vec2, usize)> = (0..n)
-        .map(|i| (sim.state(i).0, sim.particles()[i].species as usize))
+        .map(|i| (sim.state(i).0, sim.particle(i).species as usize))
         .collect();
     let w = R_MAX / RDF_BINS as f64;
     let mut hist = [
@@ -249,7 +249,7 @@ fn stage(sim: &mut Simulation, density: f64, target: f64, args: &Args, plan: (u6
         psi6: pair(&psis),
         rdf,
         snapshot: (0..sim.len())
-            .map(|i| (sim.state(i).0, sim.particles()[i].species as usize))
+            .map(|i| (sim.state(i).0, sim.particle(i).species as usize))
             .collect(),
         collisions: sim.counters().collisions - c0,
         seconds: clock.elapsed().as_secs_f64(),
