@@ -1,6 +1,7 @@
 //! Criterion micro-benchmarks of the engine's hot functions: the disk–disk prediction (eq 19 in
-//! stable form), a CBT leaf update, and whole events of a gas at ρ_A = 0.3 (prediction, cell
-//! crossings and list handling together). `cargo bench -p engine`.
+//! stable form), a CBT leaf update, whole events of a gas at ρ_A = 0.3 (prediction, cell crossings
+//! and list handling together), and cell crossings alone (the events of a very dilute gas).
+//! `cargo bench -p engine`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use engine::prediction::pair_time;
@@ -31,11 +32,12 @@ fn cbt(c: &mut Criterion) {
     });
 }
 
-fn events(c: &mut Criterion) {
+/// A periodic gas of `n` disks at density `rho`, relaxed for 10 collisions per disk.
+fn gas(n: usize, rho: f64) -> Simulation {
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
     let (scene, disks) = init::square_box_gas(
-        10_000,
-        0.3,
+        n,
+        rho,
         Walls::periodic(),
         init::Placement::Triangular,
         1.0,
@@ -43,9 +45,28 @@ fn events(c: &mut Criterion) {
     )
     .expect("placeable");
     let mut sim: Simulation = Simulation::new(&scene, &disks, Free, 1).expect("valid");
-    sim.run_collisions(100_000, &mut ());
+    sim.run_collisions(10 * n as u64, &mut ());
+    sim
+}
+
+fn events(c: &mut Criterion) {
+    let mut sim = gas(10_000, 0.3);
     c.bench_function("event_n1e4_rho0.3", |b| b.iter(|| black_box(sim.step())));
 }
 
-criterion_group!(hot, prediction, cbt, events);
+/// Cell crossings: at ρ_A = 0.002 a disk crosses about 60 cells between collisions, so nearly every
+/// event is a crossing (its list pop, the move between cells, the prediction against the three new
+/// cells and the next boundary, and the tree update).
+fn crossings(c: &mut Criterion) {
+    let mut sim = gas(10_000, 0.002);
+    let before = sim.counters();
+    c.bench_function("crossing_n1e4_rho0.002", |b| {
+        b.iter(|| black_box(sim.step()))
+    });
+    let done = sim.counters() - before;
+    let share = done.crossings as f64 / (done.crossings + done.collisions + done.stale) as f64;
+    assert!(share > 0.95, "crossings are {share} of the events");
+}
+
+criterion_group!(hot, prediction, cbt, events, crossings);
 criterion_main!(hot);
