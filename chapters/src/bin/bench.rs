@@ -80,8 +80,6 @@ struct Point {
     density: f64,
     rate: f64,
     bytes: f64,
-    /// Peak resident memory of the process during this run (Linux only), in bytes.
-    peak_rss: Option<f64>,
     stale: f64,
     crossings: f64,
     overflows: f64,
@@ -106,7 +104,6 @@ fn measure_tuned<Q: EventQueue>(
     seed: u64,
     tune: impl Fn(&mut engine::Scene),
 ) -> Result<Point, InputError> {
-    reset_peak_rss();
     let (mut scene, disks) = lattice_gas(n, density, seed)?;
     tune(&mut scene);
     let mut sim: Simulation<Free, Q> = Simulation::new(&scene, &disks, Free, seed)?;
@@ -124,25 +121,9 @@ fn measure_tuned<Q: EventQueue>(
         overflows: c.overflows as f64 / c.collisions as f64,
         rate: c.collisions as f64 / seconds,
         bytes: sim.bytes_per_particle(),
-        peak_rss: peak_rss(),
         stale: c.stale as f64 / c.collisions as f64,
         crossings: c.crossings as f64 / c.collisions as f64,
     })
-}
-
-/// Starts a new peak of the resident memory (Linux: writing 5 to /proc/self/clear_refs resets
-/// VmHWM); elsewhere, nothing.
-fn reset_peak_rss() {
-    let _ = std::fs::write("/proc/self/clear_refs", "5");
-}
-
-/// Peak resident memory since the last reset, in bytes (VmHWM of /proc/self/status; `None` where
-/// there is no such file).
-fn peak_rss() -> Option<f64> {
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
-    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
-    Some(kb * 1024.0)
 }
 
 fn check(args: &Args) -> Result<(), InputError> {
@@ -188,7 +169,6 @@ fn measure_solution(
         density,
         rate: collisions as f64 / clock.elapsed().as_secs_f64(),
         bytes: 32.0,
-        peak_rss: None,
         stale: 0.0,
         crossings: 0.0,
         overflows: 0.0,
@@ -531,7 +511,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 p.density.to_string(),
                 p.rate.to_string(),
                 p.bytes.to_string(),
-                p.peak_rss.map_or(String::new(), |b| (b / 1e6).to_string()),
                 p.stale.to_string(),
                 p.crossings.to_string(),
             ]
@@ -545,7 +524,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "density",
         "collisions_per_second",
         "bytes_per_particle",
-        "peak_rss_mb",
         "stale_per_collision",
         "crossings_per_collision",
     ])?;
@@ -620,21 +598,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             },
         );
     }
-    // the largest CBT run: its memory, and the cost per collision against that at N = 10³
+    // the cost per collision of the largest CBT run against that at N = 10³, over the growth of
+    // log N (1 or less: the cost grows no faster than log N)
     if let Some(big) = points
         .iter()
         .filter(|p| p.queue == "cbt" && p.density == 0.3)
         .max_by_key(|p| p.n)
     {
-        if let Some(rss) = big.peak_rss {
-            summary.run("peak_rss_bytes_per_disk_largest_n", rss / big.n as f64);
-        }
         if let Some(small) = points
             .iter()
             .find(|p| p.queue == "cbt" && p.density == 0.3 && p.n == 1_000)
             .filter(|_| big.n > 1_000)
         {
-            // cost per collision relative to N = 10³, over the growth of log N
             let cost = small.rate / big.rate;
             let log = (big.n as f64).ln() / 1000f64.ln();
             summary.run("cost_growth_over_log_n_growth_rho0.3", cost / log);
@@ -644,13 +619,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("bench ({wall:.0} s):");
     for p in &points {
         println!(
-            "  {:>4} N = {:>7} ρ_A = {:.2}: {:6.3} M/s, {:.0} bytes/disk, peak RSS {}, {:.2} stale and {:.2} crossings per collision",
+            "  {:>4} N = {:>7} ρ_A = {:.2}: {:6.3} M/s, {:.0} bytes/disk, {:.2} stale and {:.2} crossings per collision",
             p.queue,
             p.n,
             p.density,
             p.rate / 1e6,
             p.bytes,
-            p.peak_rss.map_or("-".into(), |b| format!("{:.0} MB", b / 1e6)),
             p.stale,
             p.crossings
         );
