@@ -990,6 +990,22 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         best
     }
 
+    /// A hash of the exact state at the present: every disk's position and velocity (in index
+    /// order), the collisional virial and the clock, as bits (FNV-1a over the 64-bit words, a hash
+    /// that no library update can change). Two runs with the same fingerprint are the same run to
+    /// the last bit; an optimisation that leaves the dynamics alone leaves it unchanged.
+    pub fn fingerprint(&self) -> u64 {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        let mut eat = |x: f64| h = (h ^ x.to_bits()).wrapping_mul(0x0100_0000_01b3);
+        for i in 0..self.len() {
+            let (r, v) = self.state(i);
+            [r.x, r.y, v.x, v.y].into_iter().for_each(&mut eat);
+        }
+        eat(self.virial);
+        eat(self.time());
+        h
+    }
+
     /// Bytes of memory held per disk by the engine's arrays and lists.
     pub fn bytes_per_particle(&self) -> f64 {
         // particles, the cells' two link arrays, and the slot tables

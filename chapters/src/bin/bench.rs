@@ -600,20 +600,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     // the cost per collision of the largest CBT run against that at N = 10³, over the growth of
     // log N (1 or less: the cost grows no faster than log N)
-    if let Some(big) = points
-        .iter()
-        .filter(|p| p.queue == "cbt" && p.density == 0.3)
-        .max_by_key(|p| p.n)
-    {
-        if let Some(small) = points
+    let cbt_at = |n: Option<usize>| {
+        let mut runs = points
             .iter()
-            .find(|p| p.queue == "cbt" && p.density == 0.3 && p.n == 1_000)
-            .filter(|_| big.n > 1_000)
-        {
-            let cost = small.rate / big.rate;
-            let log = (big.n as f64).ln() / 1000f64.ln();
-            summary.run("cost_growth_over_log_n_growth_rho0.3", cost / log);
+            .filter(|p| p.queue == "cbt" && p.density == 0.3);
+        match n {
+            Some(n) => runs.find(|p| p.n == n),
+            None => runs.max_by_key(|p| p.n),
         }
+    };
+    if let (Some(small), Some(big)) = (cbt_at(Some(1_000)), cbt_at(None))
+        && big.n > 1_000
+    {
+        let cost = small.rate / big.rate;
+        let log = (big.n as f64).ln() / 1000f64.ln();
+        summary.run("cost_growth_over_log_n_growth_rho0.3", cost / log);
     }
     let path = summary.write(&args.out)?;
     println!("bench ({wall:.0} s):");
