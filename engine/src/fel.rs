@@ -294,6 +294,23 @@ pub trait EventQueue {
     fn peek(&mut self) -> (usize, f64);
     /// Bytes of heap memory held.
     fn heap_bytes(&self) -> usize;
+
+    /// Hints that `leaf` is about to be set: the queue may start fetching what that will touch.
+    #[inline]
+    fn prefetch(&self, _leaf: usize) {}
+}
+
+/// Asks the processor to start loading the cache line of `x` (a hint: no effect on the program's
+/// meaning; nothing on other architectures).
+#[inline]
+pub fn prefetch<T>(x: &T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: a prefetch reads nothing and writes nothing; it only moves a line into the cache, and
+    // the pointer comes from a reference.
+    unsafe {
+        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        _mm_prefetch::<_MM_HINT_T0>((x as *const T).cast());
+    }
 }
 
 /// The complete binary tree of the notes (Fig. 3): n leaves at array positions n … 2n − 1, internal
@@ -379,6 +396,16 @@ impl EventQueue for Cbt {
     fn peek(&mut self) -> (usize, f64) {
         let root = self.nodes[1];
         (root.leaf as usize, root.time())
+    }
+
+    /// The siblings on the path from `leaf`, below the top levels (which stay in cache anyway).
+    #[inline]
+    fn prefetch(&self, leaf: usize) {
+        let mut k = self.n + leaf;
+        while k > 1 << 12 {
+            prefetch(&self.nodes[k ^ 1]);
+            k /= 2;
+        }
     }
 
     fn heap_bytes(&self) -> usize {

@@ -403,6 +403,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 return Outcome::Timer(k);
             }
             let i = leaf;
+            self.queue.prefetch(i);
             let event = self
                 .lists
                 .pop_min(i)
@@ -411,6 +412,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             return match event.target() {
                 Target::Disk { partner, counter } => {
                     let j = partner as usize;
+                    self.queue.prefetch(j);
                     if self.particles[j].counter != counter {
                         self.counters.stale += 1;
                         self.queue.set(i, self.lists.min_time(i));
