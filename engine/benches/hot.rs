@@ -5,8 +5,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use engine::prediction::pair_time;
-use engine::{Cbt, EventQueue, Free, Simulation, Vec2, Walls, init};
-use rand::SeedableRng;
+use engine::{Cbt, EventQueue, Free, Simulation, Vec2, init};
 use std::hint::black_box;
 
 fn prediction(c: &mut Criterion) {
@@ -34,16 +33,7 @@ fn cbt(c: &mut Criterion) {
 
 /// A periodic gas of `n` disks at density `rho`, relaxed for 10 collisions per disk.
 fn gas(n: usize, rho: f64) -> Simulation {
-    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
-    let (scene, disks) = init::square_box_gas(
-        n,
-        rho,
-        Walls::periodic(),
-        init::Placement::Triangular,
-        1.0,
-        &mut rng,
-    )
-    .expect("placeable");
+    let (scene, disks) = init::periodic_lattice_gas(n, rho, 1).expect("placeable");
     let mut sim: Simulation = Simulation::new(&scene, &disks, Free, 1).expect("valid");
     sim.run_collisions(10 * n as u64, &mut ());
     sim

@@ -7,8 +7,7 @@
 //! An optimisation of the engine that leaves the dynamics alone leaves this number unchanged; the
 //! speed work of the bench chapter was checked with such a hash at every step (`10000 0.3 3000000`
 //! gives `8ab58b5158e8a589` with the engine before it and after it).
-use engine::{Free, Simulation, Walls, init};
-use rand::SeedableRng;
+use engine::{Free, Simulation, init};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -23,16 +22,7 @@ fn main() {
         arg(2, "RHO: an area density"),
         arg(3, "COLLISIONS: a number of collisions") as u64,
     );
-    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
-    let (scene, disks) = init::square_box_gas(
-        n,
-        rho,
-        Walls::periodic(),
-        init::Placement::Triangular,
-        1.0,
-        &mut rng,
-    )
-    .unwrap_or_else(|e| {
+    let (scene, disks) = init::periodic_lattice_gas(n, rho, 1).unwrap_or_else(|e| {
         eprintln!("error: {e}");
         std::process::exit(2)
     });

@@ -4,8 +4,7 @@
 //! `cargo run --release -p engine --example speed -- N RHO [M]` (defaults 10000 0.3). With `M`, the
 //! timed run also feeds an M × M observation mesh, to show what measuring costs. The numbers in the
 //! book's engine chapter come from this command; the `bench` binary (issue 9) will supersede it.
-use engine::{Free, Mesh, Simulation, Walls, init};
-use rand::SeedableRng;
+use engine::{Free, Mesh, Simulation, init};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -20,16 +19,7 @@ fn main() {
     let mesh: Option<usize> = args
         .get(3)
         .map(|s| s.parse().expect("M: a positive integer"));
-    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
-    let (scene, disks) = init::square_box_gas(
-        n,
-        rho,
-        Walls::periodic(),
-        init::Placement::Triangular,
-        1.0,
-        &mut rng,
-    )
-    .unwrap_or_else(|e| {
+    let (scene, disks) = init::periodic_lattice_gas(n, rho, 1).unwrap_or_else(|e| {
         eprintln!("error: {e}");
         std::process::exit(2)
     });

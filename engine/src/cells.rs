@@ -147,12 +147,12 @@ impl Cells {
         order
     }
 
-    /// Empties every cell and puts disk k in `cell_of(k)` for every k, so that each list runs in
-    /// increasing k.
-    pub fn refill(&mut self, mut cell_of: impl FnMut(usize) -> usize) {
+    /// Empties every cell and puts disk k in the cell at column and row `coords(k)` for every k, so
+    /// that each list runs in increasing k.
+    pub fn refill(&mut self, coords: impl Fn(usize) -> [u32; 2]) {
         self.head.fill(NONE);
         for k in (0..self.next.len()).rev() {
-            self.insert(k, cell_of(k));
+            self.insert(k, self.index(coords(k)));
         }
     }
 
@@ -190,13 +190,6 @@ impl Cells {
             cell: self.index([x.0, y.0]),
             shift: Vec2::new(x.1, y.1),
         }
-    }
-
-    /// The own cell of `c` and the (up to) eight around it, row by row from below.
-    pub fn neighbourhood(&self, c: [u32; 2]) -> impl Iterator<Item = Neighbour> + '_ {
-        let (xs, ys) = (self.line_through(0, c[0]), self.line_through(1, c[1]));
-        ys.into_iter()
-            .flat_map(move |y| xs.into_iter().map(move |x| self.neighbour(x, y)))
     }
 
     /// Coordinates reached by leaving cell `c` through its side on `axis` (`upper` or lower), and
@@ -245,16 +238,5 @@ impl Line {
         } else {
             (self.first == 0).then_some(self.steps[0])
         }
-    }
-}
-
-impl IntoIterator for Line {
-    type Item = (u32, f64);
-    type IntoIter = std::iter::Take<std::iter::Skip<std::array::IntoIter<(u32, f64), 3>>>;
-    fn into_iter(self) -> Self::IntoIter {
-        self.steps
-            .into_iter()
-            .skip(self.first)
-            .take(self.end - self.first)
     }
 }

@@ -352,3 +352,23 @@ pub fn square_box_gas<R: Rng>(
         disks_of_one_species(&r, 1.0, temperature, rng),
     ))
 }
+
+/// The scene of the speed measurements (the `bench` binary, the criterion benchmarks and the
+/// `speed` and `fingerprint` examples): `n` unit disks at area `density` in a periodic square box,
+/// on a triangular lattice, Maxwellian at T = 1, drawn from a Xoshiro256++ generator seeded with
+/// `seed`.
+pub fn periodic_lattice_gas(
+    n: usize,
+    density: f64,
+    seed: u64,
+) -> Result<(Scene, Vec<Disk>), InputError> {
+    let mut rng = <rand_xoshiro::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(seed);
+    square_box_gas(
+        n,
+        density,
+        Walls::periodic(),
+        Placement::Triangular,
+        1.0,
+        &mut rng,
+    )
+}

@@ -412,12 +412,12 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             return match event.target() {
                 Target::Disk { partner, counter } => {
                     let j = partner as usize;
-                    self.queue.prefetch(j);
                     if self.particles[j].counter != counter {
                         self.counters.stale += 1;
                         self.queue.set(i, self.lists.min_time(i));
                         continue;
                     }
+                    self.queue.prefetch(j);
                     self.collide(i, j, obs);
                     Outcome::Collision(self.id(i), self.id(j))
                 }
@@ -643,7 +643,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     ///
     /// The candidates are gathered first, so that this loop carries no dependence from one disk to
     /// the next but the list's header: the loads of the partners and the square roots and divisions
-    /// of eq 19 overlap, instead of waiting behind the end of each cell's linked list.
+    /// of eq 19 can overlap (the gain measured was within this machine's noise; the split keeps the
+    /// arithmetic apart from the linked lists).
     #[inline]
     fn predict_near(&mut self, i: usize) {
         let pi = self.particles[i];
@@ -788,10 +789,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         crate::reorder::permute_chunks(&mut self.ids, 1, &order);
         self.slots = crate::reorder::inverse(&self.ids);
         self.lists.renumber(&order, &renamed);
-        let (cells, particles) = (&mut self.cells, &self.particles);
-        let index = |k: usize| cells.index(particles[k].cell);
-        let cell_of: Vec<usize> = (0..particles.len()).map(index).collect();
-        cells.refill(|k| cell_of[k]);
+        let particles = &self.particles;
+        self.cells.refill(|k| particles[k].cell);
     }
 
     /// Schedules timer `k` to go off at absolute time `t` (replacing any earlier setting).
@@ -954,13 +953,21 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     fn for_each_close_pair(&self, mut f: impl FnMut(usize, usize, Vec2)) {
         for i in 0..self.len() {
             let (ri, _) = self.state(i);
-            for nb in self.cells.neighbourhood(self.particle(i).cell) {
-                self.cells.for_each_in(nb.cell, |slot| {
-                    let k = self.id(slot);
-                    if k > i {
-                        f(i, k, ri - self.state(k).0 - nb.shift);
-                    }
-                });
+            let c = self.particle(i).cell;
+            let (xs, ys) = (
+                self.cells.line_through(0, c[0]),
+                self.cells.line_through(1, c[1]),
+            );
+            for &y in ys.steps() {
+                for &x in xs.steps() {
+                    let nb = self.cells.neighbour(x, y);
+                    self.cells.for_each_in(nb.cell, |slot| {
+                        let k = self.id(slot);
+                        if k > i {
+                            f(i, k, ri - self.state(k).0 - nb.shift);
+                        }
+                    });
+                }
             }
         }
     }

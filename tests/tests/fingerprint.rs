@@ -2,21 +2,13 @@
 //! figures are reproducible bit for bit because of this; a change of the engine that alters the
 //! dynamics (even by round-off) must change this number on purpose, and say so.
 
-use engine::{Free, Simulation, Walls, init};
+use engine::{Free, Simulation, init};
 
 #[test]
 fn the_reference_run_ends_in_the_same_bits() {
     // 2000 disks at ρ_A = 0.3 from the lattice, 4·10⁵ collisions: about 30 clock rebases, each
     // renumbering the storage (as `cargo run --release -p engine --example fingerprint -- 2000 0.3 400000`)
-    let (scene, disks) = init::square_box_gas(
-        2000,
-        0.3,
-        Walls::periodic(),
-        init::Placement::Triangular,
-        1.0,
-        &mut cross_tests::rng(1),
-    )
-    .expect("placeable");
+    let (scene, disks) = init::periodic_lattice_gas(2000, 0.3, 1).expect("placeable");
     let mut sim: Simulation = Simulation::new(&scene, &disks, Free, 1).expect("valid");
     sim.run_collisions(400_000, &mut ());
     assert_eq!(

@@ -15,10 +15,7 @@ use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
-use engine::{
-    Calendar, Cbt, EventQueue, Free, InputError, LazyHeap, LinearScan, Simulation, Walls, init,
-};
-use rand::SeedableRng;
+use engine::{Calendar, Cbt, EventQueue, Free, InputError, LazyHeap, LinearScan, Simulation, init};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -55,24 +52,6 @@ struct Args {
     quick: bool,
 }
 
-/// The scene of every run: `n` unit disks at `density` in a periodic square box, on a triangular
-/// lattice with Maxwellian velocities at T = 1.
-fn lattice_gas(
-    n: usize,
-    density: f64,
-    seed: u64,
-) -> Result<(engine::Scene, Vec<engine::Disk>), InputError> {
-    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
-    init::square_box_gas(
-        n,
-        density,
-        Walls::periodic(),
-        init::Placement::Triangular,
-        1.0,
-        &mut rng,
-    )
-}
-
 /// One measurement.
 struct Point {
     queue: &'static str,
@@ -104,7 +83,7 @@ fn measure_tuned<Q: EventQueue>(
     seed: u64,
     tune: impl Fn(&mut engine::Scene),
 ) -> Result<Point, InputError> {
-    let (mut scene, disks) = lattice_gas(n, density, seed)?;
+    let (mut scene, disks) = init::periodic_lattice_gas(n, density, seed)?;
     tune(&mut scene);
     let mut sim: Simulation<Free, Q> = Simulation::new(&scene, &disks, Free, seed)?;
     // relax: 10 collisions per disk melt the lattice
@@ -155,7 +134,7 @@ fn measure_solution(
     collisions: u64,
     seed: u64,
 ) -> Result<Point, InputError> {
-    let (scene, disks) = lattice_gas(n, density, seed)?;
+    let (scene, disks) = init::periodic_lattice_gas(n, density, seed)?;
     let r = disks.iter().map(|d| [d.r.x, d.r.y]).collect();
     let v = disks.iter().map(|d| [d.v.x, d.v.y]).collect();
     let mut sys = solutions::problem_1_4::HardDisks::new(r, v, scene.lx, 1.0, true);
@@ -302,7 +281,7 @@ fn soft_run(
     times: (f64, f64),
     seed: u64,
 ) -> SoftRun {
-    let (scene, disks) = exit_on_input_error(lattice_gas(n, density, seed));
+    let (scene, disks) = exit_on_input_error(init::periodic_lattice_gas(n, density, seed));
     let r = disks.iter().map(|d| d.r).collect();
     let v = disks.iter().map(|d| d.v).collect();
     let mut md = exit_on_input_error(engine::soft::SoftDisks::new(r, v, scene.lx, steepness, 1.0));
@@ -346,7 +325,7 @@ fn soft(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let mut charts = Vec::new();
     for &density in &args.densities {
         // the hard-disk reference from the engine: Z from the virial, error from blocks
-        let (scene, disks) = exit_on_input_error(lattice_gas(n, density, args.seed));
+        let (scene, disks) = exit_on_input_error(init::periodic_lattice_gas(n, density, args.seed));
         let mut sim: Simulation = exit_on_input_error(Simulation::new(&scene, &disks, Free, 1));
         sim.run_collisions(20 * n as u64, &mut ());
         let (mut zs, clock, t0) = (Vec::new(), Instant::now(), sim.time());
