@@ -156,6 +156,17 @@ impl Cells {
         }
     }
 
+    /// Starts loading the heads of the cells around `c`: its row and the rows below and above.
+    #[inline]
+    pub fn prefetch_around(&self, c: [u32; 2]) {
+        let last = self.m[1] as u32 - 1;
+        let below = if c[1] > 0 { c[1] - 1 } else { last };
+        let above = if c[1] < last { c[1] + 1 } else { 0 };
+        for y in [below, c[1], above] {
+            crate::fel::prefetch(&self.head[self.index([c[0], y])]);
+        }
+    }
+
     /// Calls `f` for every disk in `cell`.
     #[inline]
     pub fn for_each_in(&self, cell: usize, mut f: impl FnMut(usize)) {

@@ -243,6 +243,16 @@ impl EventLists {
         self.slots[b] = Event::header(f64::INFINITY, 0, 0);
     }
 
+    /// Starts loading the first two cache lines of disk `i`'s block: the header and the first events.
+    #[inline]
+    pub fn prefetch(&self, i: usize) {
+        let b = self.base(i);
+        prefetch(&self.slots[b]);
+        if let Some(e) = self.slots.get(b + 4) {
+            prefetch(e);
+        }
+    }
+
     /// Number of events listed for disk `i`.
     pub fn len(&self, i: usize) -> usize {
         self.slots[self.base(i)].code as usize
@@ -298,6 +308,15 @@ pub trait EventQueue {
     /// Hints that `leaf` is about to be set: the queue may start fetching what that will touch.
     #[inline]
     fn prefetch(&self, _leaf: usize) {}
+
+    /// Takes the root's leaf out of the running (its time to +∞) while its event is executed, and
+    /// returns the new root: most likely the next event's, worth prefetching. The leaf's next time
+    /// comes with [`set`](Self::set), which every event ends with. `None`, and nothing done, if the
+    /// queue gains nothing from this.
+    #[inline]
+    fn take_root(&mut self) -> Option<usize> {
+        None
+    }
 }
 
 /// Asks the processor to start loading the cache line of `x` (a hint: no effect on the program's
@@ -406,6 +425,24 @@ impl EventQueue for Cbt {
             prefetch(&self.nodes[k ^ 1]);
             k /= 2;
         }
+    }
+
+    /// Replays the root's leaf at +∞. The [`set`](Self::set) that follows, with the leaf's next
+    /// time, then stops where that time loses, most often within a level or two: the two replays
+    /// cost hardly more than one, and the next root is known an event ahead.
+    #[inline]
+    fn take_root(&mut self) -> Option<usize> {
+        let leaf = self.nodes[1].leaf;
+        let mut k = self.n + leaf as usize;
+        let mut w = Entry::new(f64::INFINITY, leaf);
+        self.nodes[k] = w;
+        // The root's leaf won every match on its path, so every node there changes: no early stop.
+        while k > 1 {
+            w = w.earlier(self.nodes[k ^ 1]);
+            k /= 2;
+            self.nodes[k] = w;
+        }
+        Some(w.leaf as usize)
     }
 
     fn heap_bytes(&self) -> usize {

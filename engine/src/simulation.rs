@@ -403,7 +403,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 return Outcome::Timer(k);
             }
             let i = leaf;
-            self.queue.prefetch(i);
+            self.take_root();
             let event = self
                 .lists
                 .pop_min(i)
@@ -418,6 +418,9 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                         continue;
                     }
                     self.queue.prefetch(j);
+                    self.lists.prefetch(j);
+                    self.cells.prefetch_around(self.particles[i].cell);
+                    self.cells.prefetch_around(self.particles[j].cell);
                     self.collide(i, j, obs);
                     Outcome::Collision(self.id(i), self.id(j))
                 }
@@ -597,6 +600,18 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.queue.set(i, self.lists.min_time(i));
     }
 
+    /// Takes the root's disk out of the queue until its event is done (see
+    /// [`EventQueue::take_root`]), and starts loading the disk of the new root, the next event's
+    /// most likely: when that event comes, its disk is in the cache.
+    #[inline]
+    fn take_root(&mut self) {
+        if let Some(u) = self.queue.take_root().filter(|&u| u < self.particles.len()) {
+            crate::fel::prefetch(&self.particles[u]);
+            self.lists.prefetch(u);
+            self.queue.prefetch(u);
+        }
+    }
+
     /// Brings disk `i` to the present along its flight (lazy update, Fig. 2 step 2).
     #[inline]
     fn advance<O: Observer>(&mut self, i: usize, obs: &mut O) {
@@ -630,9 +645,10 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// Adds the disks of a neighbouring cell (but not `i` or `skip`) to the candidates in `near`.
     #[inline]
     fn gather(&mut self, i: usize, nb: Neighbour, skip: Option<usize>) {
-        let near = &mut self.near;
+        let (near, particles) = (&mut self.near, &self.particles);
         self.cells.for_each_in(nb.cell, |k| {
             if k != i && Some(k) != skip {
+                crate::fel::prefetch(&particles[k]);
                 near.push((k as u32, nb.shift));
             }
         });

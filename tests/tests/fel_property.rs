@@ -30,6 +30,36 @@ proptest! {
     }
 
     #[test]
+    fn taking_the_root_out_first_names_the_runner_up_and_changes_nothing_else(
+        leaves in 1usize..70,
+        times in prop::collection::vec(prop_oneof![Just(f64::INFINITY), Just(1.0), 0.0f64..100.0], 70),
+        events in prop::collection::vec((0usize..70, prop_oneof![Just(f64::INFINITY), Just(1.0), 0.0f64..100.0]), 1..200),
+    ) {
+        // the event loop's pattern: take the root out, set other leaves, set the root's new time
+        let mut cbt = Cbt::with_leaves(leaves);
+        let mut scan = LinearScan::with_leaves(leaves);
+        for (leaf, &t) in times.iter().take(leaves).enumerate() {
+            cbt.set(leaf, t);
+            scan.set(leaf, t);
+        }
+        for (other, t) in events {
+            let (root, _) = scan.peek();
+            scan.set(root, f64::INFINITY);
+            let runner_up = scan.peek().0;
+            prop_assert_eq!(cbt.take_root(), Some(runner_up));
+            prop_assert_eq!(cbt.peek(), scan.peek());
+            let other = other % leaves;
+            if other != root {
+                cbt.set(other, t);
+                scan.set(other, t);
+            }
+            cbt.set(root, t + 0.5);
+            scan.set(root, t + 0.5);
+            prop_assert_eq!(cbt.peek(), scan.peek());
+        }
+    }
+
+    #[test]
     fn event_lists_pop_in_time_order_and_recover_dropped_events_at_the_horizon(
         times in prop::collection::vec(0.0f64..100.0, 1..40),
         capacity in 1usize..8,
