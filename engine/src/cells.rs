@@ -167,6 +167,13 @@ impl Cells {
         }
     }
 
+    /// Starts loading the links of disk `i` in its cell's list.
+    #[inline]
+    pub fn prefetch_links(&self, i: usize) {
+        crate::fel::prefetch(&self.next[i]);
+        crate::fel::prefetch(&self.prev[i]);
+    }
+
     /// Calls `f` for every disk in `cell`.
     #[inline]
     pub fn for_each_in(&self, cell: usize, mut f: impl FnMut(usize)) {

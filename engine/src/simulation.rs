@@ -566,13 +566,17 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// Disk `i` leaves its cell through `side`: move it to the next cell and add the events with the
     /// disks that just became neighbours (the three cells beyond the new one) and its next boundary.
     fn cross<O: Observer>(&mut self, i: usize, side: Side, obs: &mut O) {
-        self.advance(i, obs);
         let (axis, upper) = (side.axis(), side.is_upper());
         let old = self.particles[i].cell;
         let (new, wraps) = self
             .cells
             .across(old, axis, upper)
             .expect("a crossing has a cell beyond");
+        // everything the move and the gathering below touch, at once (the row beyond is among the
+        // rows around the new cell)
+        self.cells.prefetch_around(new);
+        self.cells.prefetch_links(i);
+        self.advance(i, obs);
         self.near.clear();
         if wraps {
             let shift = if upper { -self.l[axis] } else { self.l[axis] };
