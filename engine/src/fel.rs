@@ -332,18 +332,26 @@ pub fn prefetch<T>(x: &T) {
     }
 }
 
-/// The complete binary tree of the notes (Fig. 3): n leaves at array positions n … 2n − 1, internal
-/// node k holding the winner of its children 2k and 2k + 1, the root at position 1.
+/// The complete binary tree of the notes (Fig. 3) over P leaf positions, P the power of two at or
+/// above the number of leaves: leaf i at array position P + i (the positions past the last leaf
+/// stay at +∞), internal node k holding the winner of its children 2k and 2k + 1, the root at
+/// position 1.
+///
+/// With the leaves in order and all at one depth, every subtree holds a run of consecutive leaves,
+/// the lower half on the left. A left child that wins ties is then the lower leaf winning them, as
+/// in every queue here, and a match needs one comparison: the chain of dependent instructions up
+/// the tree is a compare and a conditional move per level.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Cbt {
-    n: usize,
+    /// P: the position of leaf 0, and the number of leaf positions.
+    first: usize,
     nodes: Vec<Entry>,
 }
 
-/// A (time, leaf) pair whose order is that of [`winner`], with the time as an integer: its bits
-/// mapped to an unsigned integer of the same order. A match of the tree is then integer compares
-/// and conditional moves, with no branch to mispredict (a floating-point select compiles to a
-/// branch on x86-64, and so does one on a 128-bit integer).
+/// A (time, leaf) pair, with the time as an integer: its bits mapped to an unsigned integer of the
+/// same order. A match of the tree is then an integer compare and conditional moves, with no branch
+/// to mispredict (a floating-point select compiles to a branch on x86-64, and so does one on a
+/// 128-bit integer).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 struct Entry {
     key: u64,
@@ -357,6 +365,8 @@ impl Entry {
     fn new(time: f64, leaf: u32) -> Self {
         // + 0.0 turns −0 into +0, which `<` does not tell apart; then positive times get the sign bit
         // set and negative ones are flipped whole, so the integer order is the order of the times
+        // (no time is NaN, so no key is 0, which `climb` relies on)
+        debug_assert!(!time.is_nan());
         let bits = (time + 0.0).to_bits();
         let key = bits ^ (((bits as i64 >> 63) as u64) | Self::SIGN);
         Entry { key, leaf }
@@ -367,9 +377,14 @@ impl Entry {
         f64::from_bits(self.key ^ ((self.key >> 63).wrapping_sub(1) | Self::SIGN))
     }
 
+    /// The match between `self`, coming up from node `k`, and `o`, the entry of its sibling: the
+    /// earlier time wins, and on equal times the left child (`o` when `k` is odd), which holds the
+    /// lower leaves (see [`Cbt`]).
     #[inline]
-    fn earlier(self, o: Entry) -> Entry {
-        let take = (o.key < self.key) | ((o.key == self.key) & (o.leaf < self.leaf));
+    fn climb(self, o: Entry, k: usize) -> Entry {
+        // o.key < self.key + [k odd], as o.key − [k odd] < self.key (no key is 0): the subtraction
+        // does not wait for `self`, so the compare is all that lies on the path's chain
+        let take = o.key.wrapping_sub((k & 1) as u64) < self.key;
         Entry {
             key: std::hint::select_unpredictable(take, o.key, self.key),
             leaf: std::hint::select_unpredictable(take, o.leaf, self.leaf),
@@ -383,25 +398,26 @@ impl EventQueue for Cbt {
             n >= 1 && n < u32::MAX as usize,
             "a CBT needs between 1 and 2³² − 1 leaves"
         );
-        let mut nodes = vec![Entry::new(f64::INFINITY, 0); 2 * n];
-        for leaf in 0..n {
-            nodes[n + leaf] = Entry::new(f64::INFINITY, leaf as u32);
+        let first = n.next_power_of_two();
+        let mut nodes = vec![Entry::new(f64::INFINITY, 0); 2 * first];
+        for leaf in 0..first {
+            nodes[first + leaf] = Entry::new(f64::INFINITY, leaf as u32);
         }
-        for k in (1..n).rev() {
-            nodes[k] = nodes[2 * k].earlier(nodes[2 * k + 1]);
+        for k in (1..first).rev() {
+            nodes[k] = nodes[2 * k].climb(nodes[2 * k + 1], 2 * k);
         }
-        Cbt { n, nodes }
+        Cbt { first, nodes }
     }
 
     /// Replays the matches from `leaf` to the root. The winner climbs in a register and meets only
     /// the sibling at each level.
     #[inline]
     fn set(&mut self, leaf: usize, time: f64) {
-        let mut k = self.n + leaf;
+        let mut k = self.first + leaf;
         let mut w = Entry::new(time, leaf as u32);
         self.nodes[k] = w;
         while k > 1 {
-            w = w.earlier(self.nodes[k ^ 1]);
+            w = w.climb(self.nodes[k ^ 1], k);
             k /= 2;
             // Nothing above a node whose winner is unchanged can change.
             if w == self.nodes[k] {
@@ -420,7 +436,7 @@ impl EventQueue for Cbt {
     /// The siblings on the path from `leaf`, below the top levels (which stay in cache anyway).
     #[inline]
     fn prefetch(&self, leaf: usize) {
-        let mut k = self.n + leaf;
+        let mut k = self.first + leaf;
         while k > 1 << 12 {
             prefetch(&self.nodes[k ^ 1]);
             k /= 2;
@@ -433,12 +449,12 @@ impl EventQueue for Cbt {
     #[inline]
     fn take_root(&mut self) -> Option<usize> {
         let leaf = self.nodes[1].leaf;
-        let mut k = self.n + leaf as usize;
+        let mut k = self.first + leaf as usize;
         let mut w = Entry::new(f64::INFINITY, leaf);
         self.nodes[k] = w;
         // The root's leaf won every match on its path, so every node there changes: no early stop.
         while k > 1 {
-            w = w.earlier(self.nodes[k ^ 1]);
+            w = w.climb(self.nodes[k ^ 1], k);
             k /= 2;
             self.nodes[k] = w;
         }

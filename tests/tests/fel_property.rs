@@ -9,7 +9,7 @@ proptest! {
     #[test]
     fn every_queue_names_the_linear_scans_next_event_after_any_updates(
         leaves in 1usize..70,
-        updates in prop::collection::vec((0usize..70, prop_oneof![Just(f64::INFINITY), 0.0f64..100.0]), 1..300),
+        updates in prop::collection::vec((0usize..70, prop_oneof![Just(f64::INFINITY), Just(1.0), 0.0f64..100.0]), 1..300),
     ) {
         let mut cbt = Cbt::with_leaves(leaves);
         let mut heap = LazyHeap::with_leaves(leaves);
