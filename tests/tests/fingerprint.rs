@@ -18,3 +18,19 @@ fn the_reference_run_ends_in_the_same_bits() {
          bit-for-bit reproducibility"
     );
 }
+
+#[test]
+fn a_run_whose_lists_overflow_ends_in_the_same_bits() {
+    // lists of three slots at ρ_A = 0.6: about half the collisions overflow a list, so the
+    // horizon and the re-predictions of `EventLists` are pinned as well
+    let (mut scene, disks) = init::periodic_lattice_gas(1000, 0.6, 2).expect("placeable");
+    scene.list_capacity = 3;
+    let mut sim: Simulation = Simulation::new(&scene, &disks, Free, 2).expect("valid");
+    sim.run_collisions(100_000, &mut ());
+    assert!(sim.counters().overflows > 10_000, "{:?}", sim.counters());
+    assert_eq!(
+        sim.fingerprint(),
+        0xed95_3e28_812b_00c0,
+        "the dynamics with overflowing lists changed"
+    );
+}
