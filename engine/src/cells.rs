@@ -71,9 +71,9 @@ impl Cells {
             d,
             l,
             periodic,
-            head: vec![NONE; m[0] * m[1]],
-            next: vec![NONE; n],
-            prev: vec![NONE; n],
+            head: crate::memory::filled(m[0] * m[1], NONE),
+            next: crate::memory::filled(n, NONE),
+            prev: crate::memory::filled(n, NONE),
         })
     }
 
@@ -163,15 +163,15 @@ impl Cells {
         let below = if c[1] > 0 { c[1] - 1 } else { last };
         let above = if c[1] < last { c[1] + 1 } else { 0 };
         for y in [below, c[1], above] {
-            crate::fel::prefetch(&self.head[self.index([c[0], y])]);
+            crate::memory::prefetch(&self.head[self.index([c[0], y])]);
         }
     }
 
     /// Starts loading the links of disk `i` in its cell's list.
     #[inline]
     pub fn prefetch_links(&self, i: usize) {
-        crate::fel::prefetch(&self.next[i]);
-        crate::fel::prefetch(&self.prev[i]);
+        crate::memory::prefetch(&self.next[i]);
+        crate::memory::prefetch(&self.prev[i]);
     }
 
     /// Calls `f` for every disk in `cell`.

@@ -123,7 +123,10 @@ impl EventLists {
             (1..=255).contains(&capacity),
             "list capacity must be 1 … 255"
         );
-        let mut slots = vec![Event::new(f64::INFINITY, Target::Repredict); n * (capacity + 1)];
+        let mut slots = crate::memory::filled(
+            n * (capacity + 1),
+            Event::new(f64::INFINITY, Target::Repredict),
+        );
         for i in 0..n {
             slots[i * (capacity + 1)] = Event::header(f64::INFINITY, 0, 0);
         }
@@ -247,9 +250,9 @@ impl EventLists {
     #[inline]
     pub fn prefetch(&self, i: usize) {
         let b = self.base(i);
-        prefetch(&self.slots[b]);
+        crate::memory::prefetch(&self.slots[b]);
         if let Some(e) = self.slots.get(b + 4) {
-            prefetch(e);
+            crate::memory::prefetch(e);
         }
     }
 
@@ -316,19 +319,6 @@ pub trait EventQueue {
     #[inline]
     fn take_root(&mut self) -> Option<usize> {
         None
-    }
-}
-
-/// Asks the processor to start loading the cache line of `x` (a hint: no effect on the program's
-/// meaning; nothing on other architectures).
-#[inline]
-pub fn prefetch<T>(x: &T) {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: a prefetch reads nothing and writes nothing; it only moves a line into the cache, and
-    // the pointer comes from a reference.
-    unsafe {
-        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-        _mm_prefetch::<_MM_HINT_T0>((x as *const T).cast());
     }
 }
 
@@ -399,7 +389,7 @@ impl EventQueue for Cbt {
             "a CBT needs between 1 and 2³² − 1 leaves"
         );
         let first = n.next_power_of_two();
-        let mut nodes = vec![Entry::new(f64::INFINITY, 0); 2 * first];
+        let mut nodes = crate::memory::filled(2 * first, Entry::new(f64::INFINITY, 0));
         for leaf in 0..first {
             nodes[first + leaf] = Entry::new(f64::INFINITY, leaf as u32);
         }
@@ -438,7 +428,7 @@ impl EventQueue for Cbt {
     fn prefetch(&self, leaf: usize) {
         let mut k = self.first + leaf;
         while k > 1 << 12 {
-            prefetch(&self.nodes[k ^ 1]);
+            crate::memory::prefetch(&self.nodes[k ^ 1]);
             k /= 2;
         }
     }

@@ -28,6 +28,7 @@ pub mod grad_couette;
 pub mod hydrostatics;
 pub mod init;
 pub mod maxwellization;
+pub mod memory;
 pub mod mesh;
 pub mod observe;
 pub mod particles;

@@ -291,7 +291,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         }
         let mut cells = Cells::new(l, periodic, side, n)?;
 
-        let mut particles = Vec::with_capacity(n);
+        let mut particles = crate::memory::with_capacity(n);
         for (i, d) in disks.iter().enumerate() {
             let s = scene.species.get(d.species).ok_or_else(|| {
                 InputError::range("species", d.species, format!("an index below {ns}"))
@@ -610,7 +610,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     #[inline]
     fn take_root(&mut self) {
         if let Some(u) = self.queue.take_root().filter(|&u| u < self.particles.len()) {
-            crate::fel::prefetch(&self.particles[u]);
+            crate::memory::prefetch(&self.particles[u]);
             self.lists.prefetch(u);
             self.queue.prefetch(u);
         }
@@ -652,7 +652,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let (near, particles) = (&mut self.near, &self.particles);
         self.cells.for_each_in(nb.cell, |k| {
             if k != i && Some(k) != skip {
-                crate::fel::prefetch(&particles[k]);
+                crate::memory::prefetch(&particles[k]);
                 near.push((k as u32, nb.shift));
             }
         });
