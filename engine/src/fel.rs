@@ -316,9 +316,14 @@ pub trait EventQueue {
     /// returns the new root: most likely the next event's, worth prefetching. The leaf's next time
     /// comes with [`set`](Self::set), which every event ends with. `None`, and nothing done, if the
     /// queue gains nothing from this.
+    ///
+    /// By default: the root's leaf set to +∞, and a peek. For the lazy queues that is no extra work:
+    /// setting +∞ only marks the leaf's entry stale, and the peek does what the next one would.
     #[inline]
     fn take_root(&mut self) -> Option<usize> {
-        None
+        let (leaf, _) = self.peek();
+        self.set(leaf, f64::INFINITY);
+        Some(self.peek().0)
     }
 }
 
@@ -493,6 +498,11 @@ impl EventQueue for LinearScan {
 
     fn heap_bytes(&self) -> usize {
         self.times.capacity() * 8
+    }
+
+    /// None: a scan would pay a second full scan to know the next event early.
+    fn take_root(&mut self) -> Option<usize> {
+        None
     }
 }
 
@@ -701,5 +711,12 @@ impl EventQueue for Calendar {
                 .iter()
                 .map(|b| b.capacity() * std::mem::size_of::<(f64, u32)>())
                 .sum::<usize>()
+    }
+
+    /// None: the calendar's peek searches its buckets, and a second one per event cost more than
+    /// the prefetch it buys (two `bench --n-max 1000000` runs, without and with: 2–18 % slower up to
+    /// N = 10⁴, as much as 14 % slower at 10⁶, 3–18 % faster only at 10⁵).
+    fn take_root(&mut self) -> Option<usize> {
+        None
     }
 }

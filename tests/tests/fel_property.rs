@@ -37,9 +37,13 @@ proptest! {
     ) {
         // the event loop's pattern: take the root out, set other leaves, set the root's new time
         let mut cbt = Cbt::with_leaves(leaves);
+        let mut heap = LazyHeap::with_leaves(leaves);
+        let mut calendar = Calendar::with_leaves(leaves);
         let mut scan = LinearScan::with_leaves(leaves);
         for (leaf, &t) in times.iter().take(leaves).enumerate() {
             cbt.set(leaf, t);
+            heap.set(leaf, t);
+            calendar.set(leaf, t);
             scan.set(leaf, t);
         }
         for (other, t) in events {
@@ -48,14 +52,22 @@ proptest! {
             let runner_up = scan.peek().0;
             prop_assert_eq!(cbt.take_root(), Some(runner_up));
             prop_assert_eq!(cbt.peek(), scan.peek());
+            prop_assert_eq!(heap.take_root(), Some(runner_up));
+            prop_assert_eq!(calendar.take_root(), None);
             let other = other % leaves;
             if other != root {
                 cbt.set(other, t);
+                heap.set(other, t);
+                calendar.set(other, t);
                 scan.set(other, t);
             }
             cbt.set(root, t + 0.5);
+            heap.set(root, t + 0.5);
+            calendar.set(root, t + 0.5);
             scan.set(root, t + 0.5);
             prop_assert_eq!(cbt.peek(), scan.peek());
+            prop_assert_eq!(heap.peek(), scan.peek());
+            prop_assert_eq!(calendar.peek(), scan.peek());
         }
     }
 
