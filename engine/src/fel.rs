@@ -387,6 +387,28 @@ impl Entry {
     }
 }
 
+impl Cbt {
+    /// Puts `time` at `leaf` and replays the matches up the tree; the winner climbs in a register
+    /// and meets only the sibling at each level. With `STOP`, the replay ends at the first node
+    /// whose winner is unchanged (nothing above it can change). Returns the last winner: the new
+    /// root when the replay went all the way.
+    #[inline]
+    fn replay<const STOP: bool>(&mut self, leaf: usize, time: f64) -> Entry {
+        let mut k = self.first + leaf;
+        let mut w = Entry::new(time, leaf as u32);
+        self.nodes[k] = w;
+        while k > 1 {
+            w = w.climb(self.nodes[k ^ 1], k);
+            k /= 2;
+            if STOP && w == self.nodes[k] {
+                break;
+            }
+            self.nodes[k] = w;
+        }
+        w
+    }
+}
+
 impl EventQueue for Cbt {
     fn with_leaves(n: usize) -> Self {
         assert!(
@@ -404,22 +426,11 @@ impl EventQueue for Cbt {
         Cbt { first, nodes }
     }
 
-    /// Replays the matches from `leaf` to the root. The winner climbs in a register and meets only
-    /// the sibling at each level.
+    /// Replays the matches from `leaf` towards the root, stopping at the first node whose winner
+    /// is unchanged.
     #[inline]
     fn set(&mut self, leaf: usize, time: f64) {
-        let mut k = self.first + leaf;
-        let mut w = Entry::new(time, leaf as u32);
-        self.nodes[k] = w;
-        while k > 1 {
-            w = w.climb(self.nodes[k ^ 1], k);
-            k /= 2;
-            // Nothing above a node whose winner is unchanged can change.
-            if w == self.nodes[k] {
-                break;
-            }
-            self.nodes[k] = w;
-        }
+        self.replay::<true>(leaf, time);
     }
 
     #[inline]
@@ -443,17 +454,9 @@ impl EventQueue for Cbt {
     /// cost hardly more than one, and the next root is known an event ahead.
     #[inline]
     fn take_root(&mut self) -> Option<usize> {
-        let leaf = self.nodes[1].leaf;
-        let mut k = self.first + leaf as usize;
-        let mut w = Entry::new(f64::INFINITY, leaf);
-        self.nodes[k] = w;
         // The root's leaf won every match on its path, so every node there changes: no early stop.
-        while k > 1 {
-            w = w.climb(self.nodes[k ^ 1], k);
-            k /= 2;
-            self.nodes[k] = w;
-        }
-        Some(w.leaf as usize)
+        let root = self.replay::<false>(self.nodes[1].leaf as usize, f64::INFINITY);
+        Some(root.leaf as usize)
     }
 
     fn heap_bytes(&self) -> usize {

@@ -2,12 +2,12 @@
 //! arrays. Neither changes what the program computes, only how long its loads wait.
 //!
 //! Beyond about 10⁵ disks the arrays of the engine (some 340 bytes per disk) far outgrow the reach
-//! of the processor's address-translation cache: with 4 KiB pages its ~1500 entries cover 6 MiB,
-//! so nearly every load of an event's disk, list, tree path or neighbours first walks the page
-//! table. On 2 MiB pages the same entries cover 3 GiB. Linux gives an allocation huge pages where
-//! the program asks for them (`madvise`, the default of `/sys/kernel/mm/transparent_hugepage`)
-//! before the memory is first touched, so the large arrays are allocated here, advised, and only
-//! then filled.
+//! of the processor's address-translation cache (typically some 1500 entries, 6 MiB with 4 KiB
+//! pages), so most loads of an event's disk, list, tree path or neighbours first walk the page
+//! table; on 2 MiB pages the same entries cover 3 GiB. In its `madvise` mode (this machine's
+//! setting of `/sys/kernel/mm/transparent_hugepage/enabled`) Linux gives huge pages to memory the
+//! program asks them for before first touching it, so the large arrays are allocated here,
+//! advised, and only then filled.
 
 /// Arrays smaller than this stay on ordinary pages (a huge page is 2 MiB).
 const HUGE_ARRAY_BYTES: usize = 4 << 20;
