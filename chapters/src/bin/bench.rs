@@ -579,16 +579,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     // the cost per collision of the largest CBT run against that at N = 10³, over the growth of
     // log N (1 or less: the cost grows no faster than log N)
-    let cbt_at = |n: Option<usize>| {
-        let mut runs = points
-            .iter()
-            .filter(|p| p.queue == "cbt" && p.density == 0.3);
-        match n {
-            Some(n) => runs.find(|p| p.n == n),
-            None => runs.max_by_key(|p| p.n),
-        }
-    };
-    if let (Some(small), Some(big)) = (cbt_at(Some(1_000)), cbt_at(None))
+    let cbt = points
+        .iter()
+        .filter(|p| p.queue == "cbt" && p.density == 0.3);
+    if let (Some(small), Some(big)) = (cbt.clone().find(|p| p.n == 1_000), cbt.max_by_key(|p| p.n))
         && big.n > 1_000
     {
         let cost = small.rate / big.rate;
