@@ -10,7 +10,8 @@ use serde::{Deserialize, Serialize};
 use crate::error::InputError;
 use crate::vec2::Vec2;
 
-const NONE: u32 = u32::MAX;
+/// The end of a cell's list (and the head of an empty cell).
+pub const NONE: u32 = u32::MAX;
 
 /// The grid of cells and the lists of disks in each.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -23,6 +24,8 @@ pub struct Cells {
     pub l: [f64; 2],
     periodic: [bool; 2],
     head: Vec<u32>,
+    /// The disk after each disk in its cell's list, plus one entry for [`NONE`] (itself [`NONE`]),
+    /// so that the list can be walked a step past its end without a branch.
     next: Vec<u32>,
     prev: Vec<u32>,
 }
@@ -72,7 +75,7 @@ impl Cells {
             l,
             periodic,
             head: crate::memory::filled(m[0] * m[1], NONE),
-            next: crate::memory::filled(n, NONE),
+            next: crate::memory::filled(n + 1, NONE),
             prev: crate::memory::filled(n, NONE),
         })
     }
@@ -140,7 +143,7 @@ impl Cells {
     /// Every disk, cell by cell in index order (row by row): the storage order that keeps
     /// neighbours in space close in memory (see [`crate::reorder`]).
     pub fn disks_in_cell_order(&self) -> Vec<u32> {
-        let mut order = Vec::with_capacity(self.next.len());
+        let mut order = Vec::with_capacity(self.prev.len());
         for cell in 0..self.head.len() {
             self.for_each_in(cell, |k| order.push(k as u32));
         }
@@ -151,7 +154,7 @@ impl Cells {
     /// that each list runs in increasing k.
     pub fn refill(&mut self, coords: impl Fn(usize) -> [u32; 2]) {
         self.head.fill(NONE);
-        for k in (0..self.next.len()).rev() {
+        for k in (0..self.prev.len()).rev() {
             self.insert(k, self.index(coords(k)));
         }
     }
@@ -184,6 +187,18 @@ impl Cells {
         }
     }
 
+    /// The first disk of `cell`'s list, [`NONE`] if it is empty.
+    #[inline]
+    pub fn first(&self, cell: usize) -> u32 {
+        self.head[cell]
+    }
+
+    /// The disk after `k` in its cell's list, [`NONE`] at the end and after [`NONE`] itself.
+    #[inline]
+    pub fn after(&self, k: u32) -> u32 {
+        self.next[(k as usize).min(self.prev.len())]
+    }
+
     /// The coordinates at offsets −1, 0 and +1 from `c` along `axis`, each with the shift to add to
     /// positions seen across a periodic boundary; those past a wall are left out. The neighbourhood
     /// of a cell is the product of the two axes' lines (see [`Cells::neighbour`]).
@@ -213,22 +228,28 @@ impl Cells {
     /// Coordinates reached by leaving cell `c` through its side on `axis` (`upper` or lower), and
     /// whether that wraps around a periodic boundary. `None` at a wall.
     #[inline]
-    pub fn across(&self, mut c: [u32; 2], axis: usize, upper: bool) -> Option<([u32; 2], bool)> {
-        let m = self.m[axis] as u32;
-        let wraps = if upper {
-            c[axis] + 1 == m
-        } else {
-            c[axis] == 0
-        };
+    pub fn across(&self, c: [u32; 2], axis: usize, upper: bool) -> Option<([u32; 2], bool)> {
+        let (m, ca) = (self.m[axis] as u32, c[axis]);
+        let wraps = if upper { ca + 1 == m } else { ca == 0 };
         if wraps && !self.periodic[axis] {
             return None;
         }
-        c[axis] = if upper {
-            (c[axis] + 1) % m
-        } else {
-            (c[axis] + m - 1) % m
+        // selects, not a remainder (an integer division) and a write through a variable index (a
+        // round trip through memory that the store buffer cannot forward whole)
+        let step = match (upper, wraps) {
+            (true, false) => ca + 1,
+            (true, true) => 0,
+            (false, false) => ca - 1,
+            (false, true) => m - 1,
         };
-        Some((c, wraps))
+        Some((
+            if axis == 0 {
+                [step, c[1]]
+            } else {
+                [c[0], step]
+            },
+            wraps,
+        ))
     }
 }
 
@@ -256,5 +277,39 @@ impl Line {
         } else {
             (self.first == 0).then_some(self.steps[0])
         }
+    }
+}
+
+/// The disks gathered from the cells around one disk, each with its periodic shift: a buffer that
+/// keeps its storage from one prediction to the next.
+#[derive(Clone, Debug, Default)]
+pub struct Candidates {
+    buf: Vec<(u32, Vec2)>,
+    len: usize,
+}
+
+impl Candidates {
+    /// Empties the buffer.
+    #[inline]
+    pub fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    /// Writes `x` after the candidates held, and keeps it if `keep`: a select instead of a branch,
+    /// for a condition that is a coin toss.
+    #[inline]
+    pub fn push_if(&mut self, x: (u32, Vec2), keep: bool) {
+        if self.len == self.buf.len() {
+            self.buf.push(x);
+        } else {
+            self.buf[self.len] = x;
+        }
+        self.len += usize::from(keep);
+    }
+
+    /// The candidates held.
+    #[inline]
+    pub fn as_slice(&self) -> &[(u32, Vec2)] {
+        &self.buf[..self.len]
     }
 }

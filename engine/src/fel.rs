@@ -178,7 +178,10 @@ impl EventLists {
         let len = h.code as usize;
         if len < self.capacity {
             let earlier = (len == 0) | (e.time < self.slots[b + 1 + h.counter as usize].time);
-            self.slots[b + 1 + len] = e;
+            // field by field: copying `e` whole would reload it from where it was just built,
+            // as one 16-byte load of three smaller stores, which the store buffer cannot forward
+            let slot = &mut self.slots[b + 1 + len];
+            (slot.time, slot.code, slot.counter) = (e.time, e.code, e.counter);
             let best = std::hint::select_unpredictable(keep & earlier, len as u32, h.counter);
             self.slots[b] = Event::header(h.time, h.code + keep as u32, best);
             return true;

@@ -5,7 +5,7 @@
 //! and put the new local minima back into the queue (5).
 use serde::{Deserialize, Serialize};
 
-use crate::cells::{Cells, Neighbour};
+use crate::cells::{Candidates, Cells, NONE, Neighbour};
 use crate::error::InputError;
 use crate::fel::{Cbt, Event, EventLists, EventQueue, MAX_DISKS, Target};
 use crate::flight::{Flight, Free};
@@ -192,7 +192,7 @@ pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt> {
     events_since_rebase: u64,
     /// Scratch: the disks near the one being predicted for, with their periodic shifts.
     #[serde(skip)]
-    near: Vec<(u32, Vec2)>,
+    near: Candidates,
 }
 
 impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
@@ -356,7 +356,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             closest_contact2: f64::INFINITY,
             tally: [WallTally::default(); 4],
             events_since_rebase: 0,
-            near: Vec::new(),
+            near: Candidates::default(),
         };
         let closest = sim.min_contact_ratio();
         if closest < 1.0 - 1e-12 {
@@ -647,15 +647,24 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     }
 
     /// Adds the disks of a neighbouring cell (but not `i` or `skip`) to the candidates in `near`.
+    ///
+    /// Most cells hold no disk or one, at random, so the walk of a cell's list is written with its
+    /// first step unconditional: the first entry (perhaps [`NONE`]) is written and kept or not by a
+    /// select, and the only branch, "is there a second disk?", is almost always "no".
     #[inline]
     fn gather(&mut self, i: usize, nb: Neighbour, skip: Option<usize>) {
-        let (near, particles) = (&mut self.near, &self.particles);
-        self.cells.for_each_in(nb.cell, |k| {
-            if k != i && Some(k) != skip {
-                crate::memory::prefetch(&particles[k]);
-                near.push((k as u32, nb.shift));
+        let (near, particles, cells) = (&mut self.near, &self.particles, &self.cells);
+        let skip = skip.map_or(NONE, |s| s as u32);
+        let last = particles.len() - 1;
+        let mut k = cells.first(nb.cell);
+        loop {
+            crate::memory::prefetch(&particles[(k as usize).min(last)]);
+            near.push_if((k, nb.shift), (k != NONE) & (k != i as u32) & (k != skip));
+            k = cells.after(k);
+            if k == NONE {
+                break;
             }
-        });
+        }
     }
 
     /// Predicts the collisions of `i` (already at the present) with the candidates in `near`, each
@@ -673,7 +682,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let (particles, lists) = (&self.particles, &mut self.lists);
         let (now, flight, contact, steps) = (self.now, self.flight, &self.contact, &self.steps);
         let overflows = &mut self.counters.overflows;
-        for &(k, shift) in &self.near {
+        for &(k, shift) in self.near.as_slice() {
             let pk = &particles[k as usize];
             let (rk, vk) = flight.advance(pk.r, pk.v, now - pk.t);
             let pair = row + pk.species as usize;
