@@ -283,7 +283,7 @@ impl Line {
 /// The disks gathered from the cells around one disk, each with its periodic shift: a buffer that
 /// keeps its storage from one prediction to the next.
 #[derive(Clone, Debug, Default)]
-pub struct Candidates {
+pub(crate) struct Candidates {
     buf: Vec<(u32, Vec2)>,
     len: usize,
 }
@@ -291,14 +291,14 @@ pub struct Candidates {
 impl Candidates {
     /// Empties the buffer.
     #[inline]
-    pub fn clear(&mut self) {
+    pub(crate) fn clear(&mut self) {
         self.len = 0;
     }
 
     /// Writes `x` after the candidates held, and keeps it if `keep`: a select instead of a branch,
     /// for a condition that is a coin toss.
     #[inline]
-    pub fn push_if(&mut self, x: (u32, Vec2), keep: bool) {
+    pub(crate) fn push_if(&mut self, x: (u32, Vec2), keep: bool) {
         if self.len == self.buf.len() {
             self.buf.push(x);
         } else {
@@ -309,7 +309,56 @@ impl Candidates {
 
     /// The candidates held.
     #[inline]
-    pub fn as_slice(&self) -> &[(u32, Vec2)] {
+    pub(crate) fn as_slice(&self) -> &[(u32, Vec2)] {
         &self.buf[..self.len]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn walk(cells: &Cells, cell: usize) -> Vec<u32> {
+        let mut disks = Vec::new();
+        let mut k = cells.first(cell);
+        while k != NONE {
+            disks.push(k);
+            k = cells.after(k);
+        }
+        disks
+    }
+
+    #[test]
+    fn the_walk_past_a_list_end_reads_none_and_visits_what_for_each_in_does() {
+        let mut cells = Cells::new([10.0, 10.0], [true, true], 1.0, 5).expect("a valid grid");
+        for (k, cell) in [(0, 7), (1, 3), (2, 7), (4, 7)] {
+            cells.insert(k, cell);
+        }
+        cells.remove(2, 7);
+        cells.insert(3, 7);
+        for cell in 0..cells.len() {
+            let mut seen = Vec::new();
+            cells.for_each_in(cell, |k| seen.push(k as u32));
+            assert_eq!(walk(&cells, cell), seen, "cell {cell}");
+        }
+        assert_eq!(walk(&cells, 7), [3, 4, 0]);
+        assert_eq!(cells.first(0), NONE);
+        assert_eq!(cells.after(NONE), NONE);
+    }
+
+    #[test]
+    fn candidates_keep_only_what_is_selected_and_reuse_their_storage() {
+        let mut near = Candidates::default();
+        for round in 0..3 {
+            near.clear();
+            for k in 0..6u32 {
+                near.push_if((k, Vec2::new(k as f64, round as f64)), k % 2 == round % 2);
+            }
+            let kept: Vec<u32> = near.as_slice().iter().map(|&(k, _)| k).collect();
+            let expected: Vec<u32> = (0..6).filter(|k| k % 2 == round % 2).collect();
+            assert_eq!(kept, expected);
+            assert!(near.as_slice().iter().all(|&(_, s)| s.y == round as f64));
+        }
+        assert!(near.buf.len() <= 6);
     }
 }
