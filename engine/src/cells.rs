@@ -196,6 +196,7 @@ impl Cells {
     /// The disk after `k` in its cell's list, [`NONE`] at the end and after [`NONE`] itself.
     #[inline]
     pub fn after(&self, k: u32) -> u32 {
+        // `prev` has one entry per disk, so its length is the index of the sentinel
         self.next[(k as usize).min(self.prev.len())]
     }
 

@@ -658,6 +658,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let last = particles.len() - 1;
         let mut k = cells.first(nb.cell);
         loop {
+            // (for an empty cell this prefetches the last disk: a wasted hint, not a branch)
             crate::memory::prefetch(&particles[(k as usize).min(last)]);
             near.push_if((k, nb.shift), (k != NONE) & (k != i as u32) & (k != skip));
             k = cells.after(k);
