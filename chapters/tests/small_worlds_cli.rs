@@ -119,9 +119,9 @@ fn bench_measures_every_queue_and_writes_the_scaling_table() {
     assert!(s["run"]["wall_seconds"].as_f64().unwrap() > 0.0);
     let text = std::fs::read_to_string(dir.path().join("scaling.csv")).unwrap();
     assert!(text.starts_with("queue,n,density,collisions_per_second,bytes_per_particle"));
-    for queue in ["cbt", "heap", "calendar", "scan"] {
+    for queue in ["cbt4", "cbt", "heap", "calendar", "scan"] {
         assert!(
-            text.lines().any(|l| l.starts_with(queue)),
+            text.lines().any(|l| l.starts_with(&format!("{queue},"))),
             "{queue} missing"
         );
     }

@@ -1,11 +1,11 @@
 //! Criterion micro-benchmarks of the engine's hot functions: the disk–disk prediction (eq 19 in
-//! stable form), a CBT leaf update, whole events of a gas at ρ_A = 0.3 (prediction, cell crossings
+//! stable form), a leaf update of each tournament tree (binary and four-ary), whole events of a gas at ρ_A = 0.3 (prediction, cell crossings
 //! and list handling together), and cell crossings alone (the events of a very dilute gas).
 //! `cargo bench -p engine`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use engine::prediction::pair_time;
-use engine::{Cbt, EventQueue, Free, Simulation, Vec2, init};
+use engine::{Cbt, Cbt4, EventQueue, Free, Simulation, Vec2, init};
 use std::hint::black_box;
 
 fn prediction(c: &mut Criterion) {
@@ -15,20 +15,26 @@ fn prediction(c: &mut Criterion) {
     });
 }
 
-fn cbt(c: &mut Criterion) {
+/// One leaf update (early exit) and the root, at random leaves of a tree of 10⁴ leaves.
+fn tree_update<Q: EventQueue>(c: &mut Criterion, name: &str) {
     let n = 10_000;
-    let mut q = Cbt::with_leaves(n);
+    let mut q = Q::with_leaves(n);
     for k in 0..n {
         q.set(k, k as f64 * 1e-3);
     }
     let mut k = 0usize;
-    c.bench_function("cbt_set_and_peek_n1e4", |b| {
+    c.bench_function(name, |b| {
         b.iter(|| {
             k = (k * 7919 + 13) % n;
             q.set(k, (k % 97) as f64 * 0.01);
             black_box(q.peek())
         })
     });
+}
+
+fn trees(c: &mut Criterion) {
+    tree_update::<Cbt>(c, "cbt_set_and_peek_n1e4");
+    tree_update::<Cbt4>(c, "cbt4_set_and_peek_n1e4");
 }
 
 /// A periodic gas of `n` disks at density `rho`, relaxed for 10 collisions per disk.
@@ -58,5 +64,5 @@ fn crossings(c: &mut Criterion) {
     assert!(share > 0.95, "crossings are {share} of the events");
 }
 
-criterion_group!(hot, prediction, cbt, events, crossings);
+criterion_group!(hot, prediction, trees, events, crossings);
 criterion_main!(hot);

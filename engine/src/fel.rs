@@ -5,9 +5,11 @@
 //!    disk k lives in L_i only, stamped with k's collision counter so that it can be recognised as stale
 //!    once k's velocity changed (nothing is ever searched for and deleted);
 //! 2. a queue over the local minima of the lists, with one fixed leaf per disk plus leaves for timers.
-//!    The default queue is the complete binary tree (CBT) of the notes: a tournament in which every
+//!    The queue of the notes is the complete binary tree ([`Cbt`]): a tournament in which every
 //!    internal node holds the earlier of its two children, so the root is the next event and changing a
-//!    leaf replays the O(log N) matches on the path to the root.
+//!    leaf replays the O(log N) matches on the path to the root. The default queue, [`Cbt4`], is the
+//!    same tournament with four children per node: it orders events exactly as the binary tree does
+//!    (same bits of every run) and touches half the cache lines per update (bench chapter, step 11).
 //!
 //! The queue sits behind [`EventQueue`] so that other strategies can be measured on the same scene;
 //! [`LinearScan`] is the slow, obviously right reference every queue is tested against.
@@ -464,6 +466,130 @@ impl EventQueue for Cbt {
 
     fn heap_bytes(&self) -> usize {
         self.nodes.capacity() * std::mem::size_of::<Entry>()
+    }
+}
+
+/// The children of one node of a [`Cbt4`], in one cache line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(C, align(64))]
+struct Quad([Entry; 4]);
+
+impl Quad {
+    /// The winner of the four, on equal times the leftmost (the lowest leaf).
+    #[inline]
+    fn winner(&self) -> Entry {
+        let [a, b, c, d] = self.0;
+        a.climb(b, 0).climb(c.climb(d, 0), 0)
+    }
+}
+
+/// The tournament tree of [`Cbt`] with four children per node instead of two, the four in one cache
+/// line: a path from a leaf to the root has half the levels, and touches half the lines.
+///
+/// It is the binary tree with every other level left out: a match of four is the binary match of
+/// the climbing entry with its sibling, then with the winner of the other pair, which does not
+/// depend on the climbing entry (so it is off the chain of dependent instructions).
+/// P = 4^d leaf positions, d ≥ 1; the nodes below the root are numbered level by level from 0
+/// (flat index f), the children of the root at 0 … 3 and the children of node f at 4f + 4 … 4f + 7,
+/// so that line q holds the children of node q − 1 (of the root for q = 0).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Cbt4 {
+    /// Flat index of leaf 0.
+    first: usize,
+    root: Entry,
+    quads: Vec<Quad>,
+}
+
+impl Cbt4 {
+    #[inline]
+    fn node(&mut self, f: usize) -> &mut Entry {
+        &mut self.quads[f / 4].0[f % 4]
+    }
+
+    /// As [`Cbt::replay`]: puts `time` at `leaf`, replays the matches up to the root, with `STOP`
+    /// ending at the first node whose winner is unchanged, and returns the last winner.
+    #[inline]
+    fn replay<const STOP: bool>(&mut self, leaf: usize, time: f64) -> Entry {
+        let mut f = self.first + leaf;
+        let mut w = Entry::new(time, leaf as u32);
+        *self.node(f) = w;
+        loop {
+            let (q, s) = (&self.quads[f / 4].0, f % 4);
+            // the other pair's match first: it does not wait for w
+            let (a, b) = (q[(s ^ 2) & !1], q[(s ^ 2) | 1]);
+            let other = a.climb(b, 0);
+            w = w.climb(q[s ^ 1], s).climb(other, s >> 1);
+            let parent = if f < 4 {
+                &mut self.root
+            } else {
+                self.node(f / 4 - 1)
+            };
+            if STOP && w == *parent {
+                return w;
+            }
+            *parent = w;
+            if f < 4 {
+                return w;
+            }
+            f = f / 4 - 1;
+        }
+    }
+}
+
+impl EventQueue for Cbt4 {
+    fn with_leaves(n: usize) -> Self {
+        assert!(
+            n >= 1 && n < u32::MAX as usize,
+            "a CBT needs between 1 and 2³² − 1 leaves"
+        );
+        let mut p = 4;
+        while p < n {
+            p *= 4;
+        }
+        // (4^d − 1)/3 lines: 4 + 16 + … + 4^d nodes below the root
+        let lines = (p - 1) / 3;
+        let first = 4 * lines - p;
+        let mut quads = crate::memory::filled(lines, Quad([Entry::new(f64::INFINITY, 0); 4]));
+        for leaf in 0..p {
+            quads[(first + leaf) / 4].0[(first + leaf) % 4] =
+                Entry::new(f64::INFINITY, leaf as u32);
+        }
+        for f in (0..first).rev() {
+            quads[f / 4].0[f % 4] = quads[f + 1].winner();
+        }
+        let root = quads[0].winner();
+        Cbt4 { first, root, quads }
+    }
+
+    #[inline]
+    fn set(&mut self, leaf: usize, time: f64) {
+        self.replay::<true>(leaf, time);
+    }
+
+    #[inline]
+    fn peek(&mut self) -> (usize, f64) {
+        (self.root.leaf as usize, self.root.time())
+    }
+
+    /// The lines on the path from `leaf`, below the top levels (which stay in cache anyway).
+    #[inline]
+    fn prefetch(&self, leaf: usize) {
+        let mut f = self.first + leaf;
+        while f > 1 << 12 {
+            crate::memory::prefetch(&self.quads[f / 4]);
+            f = f / 4 - 1;
+        }
+    }
+
+    /// As for [`Cbt`]: the root's leaf replayed at +∞ all the way up.
+    #[inline]
+    fn take_root(&mut self) -> Option<usize> {
+        let root = self.replay::<false>(self.root.leaf as usize, f64::INFINITY);
+        Some(root.leaf as usize)
+    }
+
+    fn heap_bytes(&self) -> usize {
+        self.quads.capacity() * std::mem::size_of::<Quad>()
     }
 }
 

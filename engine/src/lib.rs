@@ -45,7 +45,7 @@ pub mod vec2;
 pub mod walls;
 
 pub use error::InputError;
-pub use fel::{Calendar, Cbt, EventQueue, LazyHeap, LinearScan};
+pub use fel::{Calendar, Cbt, Cbt4, EventQueue, LazyHeap, LinearScan};
 pub use flight::{Flight, Free, Gravity};
 pub use mesh::{Block, Fields, Mesh};
 pub use observe::{Contact, Observer, SpeedHistogram};

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::cells::{Candidates, Cells, NONE, Neighbour};
 use crate::error::InputError;
-use crate::fel::{Cbt, Event, EventLists, EventQueue, MAX_DISKS, Target};
+use crate::fel::{Cbt4, Event, EventLists, EventQueue, MAX_DISKS, Target};
 use crate::flight::{Flight, Free};
 use crate::observe::{Contact, Observer};
 use crate::particles::{Particle, Species};
@@ -154,9 +154,10 @@ pub struct WallTally {
 /// Rebase the clocks after this many events per disk (keeps event times O(1), so no digits are lost).
 const REBASE_EVENTS_PER_DISK: u64 = 16;
 
-/// The simulator: disks in a box under a law of flight `F`, with future event list queue `Q`.
+/// The simulator: disks in a box under a law of flight `F`, with future event list queue `Q` (by
+/// default the tournament tree of the notes with four children per node, [`Cbt4`]).
 #[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt> {
+pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt4> {
     flight: F,
     walls: Walls,
     /// Temperatures along profiled walls (see [`Scene::profiles`]).

@@ -1,8 +1,8 @@
-//! Invalidation and ordering: the CBT, the lazy heap and the calendar queue always name the same next
+//! Invalidation and ordering: the CBTs (arity two and four), the lazy heap and the calendar queue always name the same next
 //! event as a full linear scan.
 
 use engine::fel::{Event, EventLists, Target};
-use engine::{Calendar, Cbt, EventQueue, LazyHeap, LinearScan, Side};
+use engine::{Calendar, Cbt, Cbt4, EventQueue, LazyHeap, LinearScan, Side};
 use proptest::prelude::*;
 
 proptest! {
@@ -12,17 +12,20 @@ proptest! {
         updates in prop::collection::vec((0usize..70, prop_oneof![Just(f64::INFINITY), Just(1.0), 0.0f64..100.0]), 1..300),
     ) {
         let mut cbt = Cbt::with_leaves(leaves);
+        let mut cbt4 = Cbt4::with_leaves(leaves);
         let mut heap = LazyHeap::with_leaves(leaves);
         let mut calendar = Calendar::with_leaves(leaves);
         let mut scan = LinearScan::with_leaves(leaves);
         for (leaf, t) in updates {
             let leaf = leaf % leaves;
             cbt.set(leaf, t);
+            cbt4.set(leaf, t);
             heap.set(leaf, t);
             calendar.set(leaf, t);
             scan.set(leaf, t);
             let expected = scan.peek();
             prop_assert_eq!(cbt.peek(), expected);
+            prop_assert_eq!(cbt4.peek(), expected);
             // an empty heap names leaf 0 at +∞, as the others do when every leaf is at +∞
             prop_assert_eq!(heap.peek(), expected);
             prop_assert_eq!(calendar.peek(), expected);
@@ -37,11 +40,13 @@ proptest! {
     ) {
         // the event loop's pattern: take the root out, set other leaves, set the root's new time
         let mut cbt = Cbt::with_leaves(leaves);
+        let mut cbt4 = Cbt4::with_leaves(leaves);
         let mut heap = LazyHeap::with_leaves(leaves);
         let mut calendar = Calendar::with_leaves(leaves);
         let mut scan = LinearScan::with_leaves(leaves);
         for (leaf, &t) in times.iter().take(leaves).enumerate() {
             cbt.set(leaf, t);
+            cbt4.set(leaf, t);
             heap.set(leaf, t);
             calendar.set(leaf, t);
             scan.set(leaf, t);
@@ -52,20 +57,25 @@ proptest! {
             let runner_up = scan.peek().0;
             prop_assert_eq!(cbt.take_root(), Some(runner_up));
             prop_assert_eq!(cbt.peek(), scan.peek());
+            prop_assert_eq!(cbt4.take_root(), Some(runner_up));
+            prop_assert_eq!(cbt4.peek(), scan.peek());
             prop_assert_eq!(heap.take_root(), Some(runner_up));
             prop_assert_eq!(calendar.take_root(), None);
             let other = other % leaves;
             if other != root {
                 cbt.set(other, t);
+                cbt4.set(other, t);
                 heap.set(other, t);
                 calendar.set(other, t);
                 scan.set(other, t);
             }
             cbt.set(root, t + 0.5);
+            cbt4.set(root, t + 0.5);
             heap.set(root, t + 0.5);
             calendar.set(root, t + 0.5);
             scan.set(root, t + 0.5);
             prop_assert_eq!(cbt.peek(), scan.peek());
+            prop_assert_eq!(cbt4.peek(), scan.peek());
             prop_assert_eq!(heap.peek(), scan.peek());
             prop_assert_eq!(calendar.peek(), scan.peek());
         }

@@ -1,7 +1,8 @@
 //! `bench`: collisions per second of the engine against N, for each future-event-list queue, on the
 //! same equilibrium scenes (periodic square box, triangular start, T = 1).
 //!
-//! The queues: the CBT of the notes (the default), a binary heap with lazy deletion, a calendar queue
+//! The queues: the engine's default, the tournament tree with four children per node (`cbt4`), the
+//! complete binary tree of the notes (`cbt`), a binary heap with lazy deletion, a calendar queue
 //! (Paul 2007), and the linear scan (the obviously right reference, up to N = 3000). Beside them, the straightforward O(N²)
 //! program of Problem 1.4 (at N = 100 only, timed from the lattice). All runs are sequential on one core, so
 //! their ratios within one run are meaningful on a noisy machine.
@@ -15,7 +16,9 @@ use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
-use engine::{Calendar, Cbt, EventQueue, Free, InputError, LazyHeap, LinearScan, Simulation, init};
+use engine::{
+    Calendar, Cbt, Cbt4, EventQueue, Free, InputError, LazyHeap, LinearScan, Simulation, init,
+};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -51,6 +54,16 @@ struct Args {
     #[arg(long)]
     quick: bool,
 }
+
+/// The queues measured, by name in `scaling.csv`, with their legend labels.
+const QUEUES: [(&str, &str); 6] = [
+    ("cbt4", "cbt4 (default)"),
+    ("cbt", "cbt (notes)"),
+    ("heap", "heap"),
+    ("calendar", "calendar"),
+    ("scan", "scan"),
+    ("o(n2)", "o(n2)"),
+];
 
 /// One measurement.
 struct Point {
@@ -163,14 +176,14 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let mut rows = Vec::new();
     for &density in &args.densities {
         for &cap in &capacities {
-            let p = measure_tuned::<Cbt>("cbt", n, density, collisions, args.seed, |s| {
+            let p = measure_tuned::<Cbt4>("cbt4", n, density, collisions, args.seed, |s| {
                 s.list_capacity = cap
             });
             let p = exit_on_input_error(p);
             rows.push((0.0, cap as f64, p));
         }
         for &f in &factors {
-            let p = measure_tuned::<Cbt>("cbt", n, density, collisions, args.seed, |s| {
+            let p = measure_tuned::<Cbt4>("cbt4", n, density, collisions, args.seed, |s| {
                 s.cell_side = Some(f)
             });
             let p = exit_on_input_error(p);
@@ -461,6 +474,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         for &n in &sizes {
             let collisions = (args.collisions_per_disk * n as u64).max(floor);
             let run = |p: Result<Point, InputError>| exit_on_input_error(p);
+            points.push(run(measure::<Cbt4>(
+                "cbt4", n, density, collisions, args.seed,
+            )));
             points.push(run(measure::<Cbt>(
                 "cbt", n, density, collisions, args.seed,
             )));
@@ -517,11 +533,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             title: format!("ρ_A = {d}"),
             x_label: "log₁₀ N".into(),
             y_label: "million collisions per second".into(),
-            series: ["cbt", "heap", "calendar", "scan", "o(n2)"]
+            series: QUEUES
                 .iter()
-                .map(|&q| {
+                .map(|&(q, label)| {
                     Series::data(
-                        q,
+                        label,
                         points
                             .iter()
                             .filter(|p| p.queue == q && p.density == d)
@@ -534,21 +550,26 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     Panels { charts, columns: 3 }.write(&args.out, "scaling")?;
-    // ratios of heap to CBT at each (N, density), measured side by side
+    // each queue's rate over the default's at each (N, density), measured side by side
+    let others = ["cbt", "heap", "calendar"];
     let ratios: Vec<Vec<f64>> = points
         .iter()
-        .filter(|p| p.queue == "cbt")
-        .filter_map(|c| {
-            points
-                .iter()
-                .find(|h| h.queue == "heap" && h.n == c.n && h.density == c.density)
-                .map(|h| vec![c.n as f64, c.density, h.rate / c.rate])
+        .filter(|p| p.queue == "cbt4")
+        .map(|d| {
+            let mut row = vec![d.n as f64, d.density];
+            for q in others {
+                let other = points
+                    .iter()
+                    .find(|o| o.queue == q && o.n == d.n && o.density == d.density);
+                row.push(other.map_or(f64::NAN, |o| o.rate / d.rate));
+            }
+            row
         })
         .collect();
     write_csv(
         &args.out,
-        "heap_over_cbt.csv",
-        &["n", "density", "ratio"],
+        "over_cbt4.csv",
+        &["n", "density", "cbt", "heap", "calendar"],
         &ratios,
     )?;
 
@@ -565,7 +586,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     if let Some(p) = points
         .iter()
-        .find(|p| p.queue == "cbt" && p.n == 10_000 && p.density == 0.3)
+        .find(|p| p.queue == "cbt4" && p.n == 10_000 && p.density == 0.3)
     {
         summary.result(
             "collisions_per_second_n1e4_rho0.3",
@@ -573,15 +594,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 value: p.rate,
                 stderr: None,
                 reference: Some(3e6),
-                source: "CBT queue, one run; reference: the issue's target of 3 M/s".into(),
+                source: "default queue (cbt4), one run; reference: the issue's target of 3 M/s"
+                    .into(),
             },
         );
     }
-    // the cost per collision of the largest CBT run against that at N = 10³, over the growth of
-    // log N (1 or less: the cost grows no faster than log N)
+    // the cost per collision of the largest run of the default queue against that at N = 10³, over
+    // the growth of log N (1 or less: the cost grows no faster than log N)
     let cbt = points
         .iter()
-        .filter(|p| p.queue == "cbt" && p.density == 0.3);
+        .filter(|p| p.queue == "cbt4" && p.density == 0.3);
     if let (Some(small), Some(big)) = (cbt.clone().find(|p| p.n == 1_000), cbt.max_by_key(|p| p.n))
         && big.n > 1_000
     {
@@ -593,7 +615,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("bench ({wall:.0} s):");
     for p in &points {
         println!(
-            "  {:>4} N = {:>7} ρ_A = {:.2}: {:6.3} M/s, {:.0} bytes/disk, {:.2} stale and {:.2} crossings per collision",
+            "  {:>8} N = {:>7} ρ_A = {:.2}: {:6.3} M/s, {:.0} bytes/disk, {:.2} stale and {:.2} crossings per collision",
             p.queue,
             p.n,
             p.density,
@@ -604,7 +626,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     println!(
-        "wrote {} and scaling.csv, heap_over_cbt.csv, scaling.png",
+        "wrote {} and scaling.csv, over_cbt4.csv, scaling.png",
         path.display()
     );
     Ok(())
