@@ -66,13 +66,17 @@ fn all_queues_give_bit_identical_runs() {
         Simulation::new(&scene, &disks, engine::Free, 1).unwrap();
     let mut d: Simulation<engine::Free, engine::Calendar> =
         Simulation::new(&scene, &disks, engine::Free, 1).unwrap();
+    let mut e: Simulation<engine::Free, engine::Cbt> =
+        Simulation::new(&scene, &disks, engine::Free, 1).unwrap();
     for _ in 0..50_000 {
         let step = a.step();
         assert_eq!(step, b.step());
         assert_eq!(step, c.step());
         assert_eq!(step, d.step());
+        assert_eq!(step, e.step());
     }
-    assert_eq!(a.time().to_bits(), b.time().to_bits());
-    assert_eq!(a.time().to_bits(), c.time().to_bits());
-    assert_eq!(a.time().to_bits(), d.time().to_bits());
+    for t in [b.time(), c.time(), d.time(), e.time()] {
+        assert_eq!(a.time().to_bits(), t.to_bits());
+    }
+    assert_eq!(a.fingerprint(), e.fingerprint());
 }

@@ -75,6 +75,8 @@ struct Point {
     stale: f64,
     crossings: f64,
     overflows: f64,
+    /// Side of the algorithm cells, in units of σ (the grid's, which may be larger than asked for).
+    cell_side: f64,
 }
 
 fn measure<Q: EventQueue>(
@@ -115,6 +117,7 @@ fn measure_tuned<Q: EventQueue>(
         bytes: sim.bytes_per_particle(),
         stale: c.stale as f64 / c.collisions as f64,
         crossings: c.crossings as f64 / c.collisions as f64,
+        cell_side: sim.cells().d[0],
     })
 }
 
@@ -164,6 +167,7 @@ fn measure_solution(
         stale: 0.0,
         crossings: 0.0,
         overflows: 0.0,
+        cell_side: f64::NAN,
     })
 }
 
@@ -172,7 +176,9 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let n = if args.quick { 2_000 } else { 10_000 };
     let collisions = if args.quick { 100_000 } else { 2_000_000 };
     let capacities = [3usize, 4, 6, 8, 12, 16, 24];
-    let factors = [1.0, 1.25, 1.5, 2.0, 3.0];
+    // requested sides; in a dilute gas the cap of 4N cells makes some of them larger (at ρ_A = 0.05
+    // and N = 10⁴, σ and 2σ both give 2σ, 1.5σ and 3σ both 3σ), and those repeat a point
+    let factors = [1.0, 1.25, 1.5, 2.0, 3.0, 4.0];
     let mut rows = Vec::new();
     for &density in &args.densities {
         for &cap in &capacities {
@@ -197,6 +203,7 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             vec![
                 *kind,
                 *value,
+                p.cell_side,
                 p.density,
                 p.rate,
                 p.bytes,
@@ -212,6 +219,7 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         &[
             "parameter",
             "value",
+            "cell_side",
             "density",
             "collisions_per_second",
             "bytes_per_particle",
@@ -231,10 +239,18 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             .map(|&d| {
                 Series::data(
                     format!("ρ_A = {d}"),
-                    rows.iter()
-                        .filter(|(k, _, p)| *k == kind && p.density == d)
-                        .map(|(_, v, p)| (*v, p.rate / 1e6))
-                        .collect(),
+                    {
+                        // the cell side as built, in order (a repeated side is a repeat)
+                        let mut points: Vec<(f64, f64)> = rows
+                            .iter()
+                            .filter(|(k, _, p)| *k == kind && p.density == d)
+                            .map(|(_, v, p)| {
+                                (if kind == 0.0 { *v } else { p.cell_side }, p.rate / 1e6)
+                            })
+                            .collect();
+                        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+                        points
+                    },
                     None,
                 )
             })
@@ -246,7 +262,7 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             panel(
                 1.0,
                 &format!("Cell side, N = {n}"),
-                "cell side / interaction range",
+                "cell side / σ (as built: at most 4N cells)",
             ),
         ],
         columns: 2,
@@ -264,8 +280,9 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     for (kind, value, p) in &rows {
         let what = if *kind == 0.0 { "slots" } else { "cell side" };
         println!(
-            "  ρ_A = {:.2} {what} = {value}: {:.3} M/s, {:.0} bytes/disk, {:.1e} overflows per collision",
+            "  ρ_A = {:.2} {what} = {value} (cells of {:.2}σ): {:.3} M/s, {:.0} bytes/disk, {:.1e} overflows per collision",
             p.density,
+            p.cell_side,
             p.rate / 1e6,
             p.bytes,
             p.overflows
