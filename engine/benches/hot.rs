@@ -1,7 +1,7 @@
 //! Criterion micro-benchmarks of the engine's hot functions: the disk–disk prediction (eq 19 in
-//! stable form), a leaf update of each tournament tree (binary and four-ary), whole events of a gas at ρ_A = 0.3 (prediction, cell crossings
-//! and list handling together), and cell crossings alone (the events of a very dilute gas).
-//! `cargo bench -p engine`.
+//! stable form), a leaf update of each tournament tree (binary and four-ary), whole events of a gas
+//! at ρ_A = 0.3 (prediction, cell crossings and list handling together), and cell crossings alone
+//! (the events of a very dilute gas). `cargo bench -p engine`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use engine::prediction::pair_time;

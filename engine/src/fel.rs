@@ -475,7 +475,8 @@ impl EventQueue for Cbt {
 struct Quad([Entry; 4]);
 
 impl Quad {
-    /// The winner of the four, on equal times the leftmost (the lowest leaf).
+    /// The winner of the four, on equal times the leftmost (the lowest leaf): each match is
+    /// played as from a left child (`k` = 0), which keeps its entry on a tie.
     #[inline]
     fn winner(&self) -> Entry {
         let [a, b, c, d] = self.0;
@@ -501,6 +502,7 @@ pub struct Cbt4 {
 }
 
 impl Cbt4 {
+    /// The node with flat index `f`.
     #[inline]
     fn node(&mut self, f: usize) -> &mut Entry {
         &mut self.quads[f / 4].0[f % 4]
