@@ -131,6 +131,6 @@ fn bench_measures_every_queue_and_writes_the_scaling_table() {
     quick(bin, &["--sweep", "--densities", "0.3"], dir.path());
     assert!(
         header(dir.path(), "sweep.csv")
-            .starts_with("parameter,value,cell_side,density,collisions_per_second")
+            .starts_with("parameter,value,cell_x,cell_y,density,collisions_per_second")
     );
 }

@@ -551,16 +551,21 @@ impl EventQueue for Cbt4 {
         // (4^d − 1)/3 lines: 4 + 16 + … + 4^d nodes below the root
         let lines = (p - 1) / 3;
         let first = 4 * lines - p;
-        let mut quads = crate::memory::filled(lines, Quad([Entry::new(f64::INFINITY, 0); 4]));
+        let quads = crate::memory::filled(lines, Quad([Entry::new(f64::INFINITY, 0); 4]));
+        let mut tree = Cbt4 {
+            first,
+            root: Entry::new(f64::INFINITY, 0),
+            quads,
+        };
         for leaf in 0..p {
-            quads[(first + leaf) / 4].0[(first + leaf) % 4] =
-                Entry::new(f64::INFINITY, leaf as u32);
+            *tree.node(first + leaf) = Entry::new(f64::INFINITY, leaf as u32);
         }
+        // node f's children are line f + 1
         for f in (0..first).rev() {
-            quads[f / 4].0[f % 4] = quads[f + 1].winner();
+            *tree.node(f) = tree.quads[f + 1].winner();
         }
-        let root = quads[0].winner();
-        Cbt4 { first, root, quads }
+        tree.root = tree.quads[0].winner();
+        tree
     }
 
     #[inline]

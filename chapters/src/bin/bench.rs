@@ -75,8 +75,9 @@ struct Point {
     stale: f64,
     crossings: f64,
     overflows: f64,
-    /// Side of the algorithm cells, in units of σ (the grid's, which may be larger than asked for).
-    cell_side: f64,
+    /// Sides of the algorithm cells along x and y, in units of σ: the grid's, which may be coarser
+    /// than asked for, and not square (the cap on the number of cells halves one axis at a time).
+    cell: [f64; 2],
 }
 
 fn measure<Q: EventQueue>(
@@ -117,7 +118,7 @@ fn measure_tuned<Q: EventQueue>(
         bytes: sim.bytes_per_particle(),
         stale: c.stale as f64 / c.collisions as f64,
         crossings: c.crossings as f64 / c.collisions as f64,
-        cell_side: sim.cells().d[0],
+        cell: sim.cells().d,
     })
 }
 
@@ -167,7 +168,7 @@ fn measure_solution(
         stale: 0.0,
         crossings: 0.0,
         overflows: 0.0,
-        cell_side: f64::NAN,
+        cell: [f64::NAN; 2],
     })
 }
 
@@ -176,8 +177,8 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let n = if args.quick { 2_000 } else { 10_000 };
     let collisions = if args.quick { 100_000 } else { 2_000_000 };
     let capacities = [3usize, 4, 6, 8, 12, 16, 24];
-    // requested sides; in a dilute gas the cap of 4N cells makes some of them larger (at ρ_A = 0.05
-    // and N = 10⁴, σ and 2σ both give 2σ, 1.5σ and 3σ both 3σ), and those repeat a point
+    // requested sides; in a dilute gas the cap of 4N cells makes some grids coarser (at ρ_A = 0.05
+    // and N = 10⁴, σ and 2σ both give 2σ × 2σ, 1.5σ gives 3σ × 1.5σ)
     let factors = [1.0, 1.25, 1.5, 2.0, 3.0, 4.0];
     let mut rows = Vec::new();
     for &density in &args.densities {
@@ -203,7 +204,8 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             vec![
                 *kind,
                 *value,
-                p.cell_side,
+                p.cell[0],
+                p.cell[1],
                 p.density,
                 p.rate,
                 p.bytes,
@@ -219,7 +221,8 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         &[
             "parameter",
             "value",
-            "cell_side",
+            "cell_x",
+            "cell_y",
             "density",
             "collisions_per_second",
             "bytes_per_particle",
@@ -240,12 +243,19 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                 Series::data(
                     format!("ρ_A = {d}"),
                     {
-                        // the cell side as built, in order (a repeated side is a repeat)
+                        // the cells as built, by the square root of their area, in order
                         let mut points: Vec<(f64, f64)> = rows
                             .iter()
                             .filter(|(k, _, p)| *k == kind && p.density == d)
                             .map(|(_, v, p)| {
-                                (if kind == 0.0 { *v } else { p.cell_side }, p.rate / 1e6)
+                                (
+                                    if kind == 0.0 {
+                                        *v
+                                    } else {
+                                        (p.cell[0] * p.cell[1]).sqrt()
+                                    },
+                                    p.rate / 1e6,
+                                )
                             })
                             .collect();
                         points.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -262,7 +272,7 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             panel(
                 1.0,
                 &format!("Cell side, N = {n}"),
-                "cell side / σ (as built: at most 4N cells)",
+                "√(cell area) / σ (cells as built: at most 4N)",
             ),
         ],
         columns: 2,
@@ -280,9 +290,10 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     for (kind, value, p) in &rows {
         let what = if *kind == 0.0 { "slots" } else { "cell side" };
         println!(
-            "  ρ_A = {:.2} {what} = {value} (cells of {:.2}σ): {:.3} M/s, {:.0} bytes/disk, {:.1e} overflows per collision",
+            "  ρ_A = {:.2} {what} = {value} (cells of {:.2}σ × {:.2}σ): {:.3} M/s, {:.0} bytes/disk, {:.1e} overflows per collision",
             p.density,
-            p.cell_side,
+            p.cell[0],
+            p.cell[1],
             p.rate / 1e6,
             p.bytes,
             p.overflows
