@@ -37,24 +37,28 @@ fn trees(c: &mut Criterion) {
     tree_update::<Cbt4>(c, "cbt4_set_and_peek_n1e4");
 }
 
-/// A periodic gas of `n` disks at density `rho`, relaxed for 10 collisions per disk.
-fn gas(n: usize, rho: f64) -> Simulation {
-    let (scene, disks) = init::periodic_lattice_gas(n, rho, 1).expect("placeable");
+/// A periodic gas of `n` disks at density `rho` (cells of side `cell_side`, or the default),
+/// relaxed for 10 collisions per disk.
+fn gas(n: usize, rho: f64, cell_side: Option<f64>) -> Simulation {
+    let (mut scene, disks) = init::periodic_lattice_gas(n, rho, 1).expect("placeable");
+    scene.cell_side = cell_side;
     let mut sim: Simulation = Simulation::new(&scene, &disks, Free, 1).expect("valid");
     sim.run_collisions(10 * n as u64, &mut ());
     sim
 }
 
 fn events(c: &mut Criterion) {
-    let mut sim = gas(10_000, 0.3);
+    let mut sim = gas(10_000, 0.3, None);
     c.bench_function("event_n1e4_rho0.3", |b| b.iter(|| black_box(sim.step())));
 }
 
-/// Cell crossings: at ρ_A = 0.002 a disk crosses about 60 cells between collisions, so nearly every
-/// event is a crossing (its list pop, the move between cells, the prediction against the three new
-/// cells and the next boundary, and the tree update).
+/// Cell crossings: at ρ_A = 0.002, with cells asked of the disk's size (which the cap of 4N cells
+/// makes 16σ × 8σ here), 97 % of the events are crossings (each its list pop, the move between
+/// cells, the prediction against the three new cells and the next boundary, and the tree update).
+/// The default grid would be about 20σ wide at this density, with fewer crossings and more
+/// candidates each, and is not what this measures.
 fn crossings(c: &mut Criterion) {
-    let mut sim = gas(10_000, 0.002);
+    let mut sim = gas(10_000, 0.002, Some(1.0));
     let before = sim.counters();
     c.bench_function("crossing_n1e4_rho0.002", |b| {
         b.iter(|| black_box(sim.step()))

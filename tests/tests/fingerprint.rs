@@ -34,3 +34,21 @@ fn a_run_whose_lists_overflow_ends_in_the_same_bits() {
         "the dynamics with overflowing lists changed"
     );
 }
+
+#[test]
+fn a_dilute_run_on_the_wider_default_grid_ends_in_the_same_bits() {
+    // 2000 disks at ρ_A = 0.05: the default grid is the cost model's (cells of 2.85σ, not the 2σ of
+    // the cap on the number of cells), where most events are crossings
+    let (scene, disks) = init::periodic_lattice_gas(2000, 0.05, 3).expect("placeable");
+    let mut sim: Simulation = Simulation::new(&scene, &disks, Free, 3).expect("valid");
+    let d = sim.cells().d;
+    assert!(d[0] == d[1] && (2.7..3.0).contains(&d[0]), "cells of {d:?}");
+    sim.run_collisions(100_000, &mut ());
+    let c = sim.counters();
+    assert!(c.crossings > 4 * c.collisions, "{c:?}");
+    assert_eq!(
+        sim.fingerprint(),
+        0x9585_1351_e780_512a,
+        "the dynamics of a dilute gas (or its default grid) changed"
+    );
+}

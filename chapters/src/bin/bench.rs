@@ -172,13 +172,15 @@ fn measure_solution(
     })
 }
 
-/// The sweep: list capacity (with cells of the interaction range) and cell side (with 12 slots).
+/// The sweep: list capacity (with the default cells) and cell side (with 12 slots), and the
+/// default grid itself (`parameter` 0, 1 and 2 in `sweep.csv`).
 fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let n = if args.quick { 2_000 } else { 10_000 };
     let collisions = if args.quick { 100_000 } else { 2_000_000 };
     let capacities = [3usize, 4, 6, 8, 12, 16, 24];
     // requested sides; in a dilute gas the cap of 4N cells makes some grids coarser (at ρ_A = 0.05
-    // and N = 10⁴, σ and 2σ both give 2σ × 2σ, 1.5σ gives 3σ × 1.5σ)
+    // and N = 10⁴, σ and 2σ both give 2σ × 2σ, 1.5σ gives 3σ × 1.5σ); the default grid
+    // (`engine::cells::default_side`) is measured too
     let factors = [1.0, 1.25, 1.5, 2.0, 3.0, 4.0];
     let mut rows = Vec::new();
     for &density in &args.densities {
@@ -196,6 +198,8 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             let p = exit_on_input_error(p);
             rows.push((1.0, f, p));
         }
+        let p = measure_tuned::<Cbt4>("cbt4", n, density, collisions, args.seed, |_| {});
+        rows.push((2.0, 0.0, exit_on_input_error(p)));
         eprintln!("  ρ_A = {density} done");
     }
     let table: Vec<Vec<f64>> = rows
@@ -232,39 +236,38 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         ],
         &table,
     )?;
-    let panel = |kind: f64, title: &str, x: &str| Chart {
-        title: title.into(),
-        x_label: x.into(),
-        y_label: "million collisions per second".into(),
-        series: args
+    // a panel's points: the slots, or the cells as built by the square root of their area, in order
+    let points = |kind: f64, density: Option<f64>| {
+        let mut points: Vec<(f64, f64)> = rows
+            .iter()
+            .filter(|(k, _, p)| *k == kind && density.is_none_or(|d| p.density == d))
+            .map(|(_, v, p)| {
+                let x = if kind == 0.0 {
+                    *v
+                } else {
+                    (p.cell[0] * p.cell[1]).sqrt()
+                };
+                (x, p.rate / 1e6)
+            })
+            .collect();
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        points
+    };
+    let panel = |kind: f64, title: &str, x: &str| {
+        let mut series: Vec<Series> = args
             .densities
             .iter()
-            .map(|&d| {
-                Series::data(
-                    format!("ρ_A = {d}"),
-                    {
-                        // the cells as built, by the square root of their area, in order
-                        let mut points: Vec<(f64, f64)> = rows
-                            .iter()
-                            .filter(|(k, _, p)| *k == kind && p.density == d)
-                            .map(|(_, v, p)| {
-                                (
-                                    if kind == 0.0 {
-                                        *v
-                                    } else {
-                                        (p.cell[0] * p.cell[1]).sqrt()
-                                    },
-                                    p.rate / 1e6,
-                                )
-                            })
-                            .collect();
-                        points.sort_by(|a, b| a.0.total_cmp(&b.0));
-                        points
-                    },
-                    None,
-                )
-            })
-            .collect(),
+            .map(|&d| Series::data(format!("ρ_A = {d}"), points(kind, Some(d)), None))
+            .collect();
+        if kind == 1.0 {
+            series.push(Series::data("default grid", points(2.0, None), None));
+        }
+        Chart {
+            title: title.into(),
+            x_label: x.into(),
+            y_label: "million collisions per second".into(),
+            series,
+        }
     };
     Panels {
         charts: vec![
@@ -288,9 +291,13 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let path = summary.write(&args.out)?;
     println!("bench --sweep, N = {n}:");
     for (kind, value, p) in &rows {
-        let what = if *kind == 0.0 { "slots" } else { "cell side" };
+        let what = match *kind {
+            0.0 => format!("slots = {value}"),
+            1.0 => format!("cell side = {value}"),
+            _ => "default grid".into(),
+        };
         println!(
-            "  ρ_A = {:.2} {what} = {value} (cells of {:.2}σ × {:.2}σ): {:.3} M/s, {:.0} bytes/disk, {:.1e} overflows per collision",
+            "  ρ_A = {:.2} {what} (cells of {:.2}σ × {:.2}σ): {:.3} M/s, {:.0} bytes/disk, {:.1e} overflows per collision",
             p.density,
             p.cell[0],
             p.cell[1],
