@@ -543,6 +543,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 p.bytes.to_string(),
                 p.stale.to_string(),
                 p.crossings.to_string(),
+                p.cell[0].to_string(),
+                p.cell[1].to_string(),
             ]
         })
         .collect();
@@ -556,6 +558,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "bytes_per_particle",
         "stale_per_collision",
         "crossings_per_collision",
+        "cell_x",
+        "cell_y",
     ])?;
     for r in &rows {
         w.write_record(r)?;
