@@ -61,7 +61,7 @@ const DILUTE_FACTOR: f64 = 1.5;
 /// predictions (both partners against nine cells, each crossing against three new ones). With a crossing worth r candidates,
 /// the cost r X + 18 n D² + 3 X n D² is least where 36 n D³ + 3 n X_ℓ D² = r X_ℓ, X_ℓ = (8/π) ℓ.
 /// That side is used where it is at least 1.5 times the range (ρ_A below about 0.13 for hard
-/// disks): 2.85 σ at ρ_A = 0.05 (N = 10⁴: 6–10 % faster than the capped grid of 2 σ), 1.8 σ at 0.1.
+/// disks): 2.85 σ at ρ_A = 0.05 (N = 10⁴: 6–12 % faster than the capped grid of 2 σ), 1.8 σ at 0.1.
 /// The range is taken as the hard-disk diameter for ℓ; it is the one size every scene has, and any
 /// side from the range up gives the same dynamics in kind. Along a periodic axis the side stays
 /// within a third of the box.
