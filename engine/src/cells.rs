@@ -43,49 +43,33 @@ pub struct Neighbour {
 /// Relative margin by which a cell exceeds its requested side after rounding.
 const SIDE_MARGIN: f64 = 1e-12;
 
-/// What one cell crossing costs, in predictions of a candidate pair: the bench chapter's sweep at
-/// ρ_A = 0.05 (N = 10⁴) fits about 115 ns per crossing and 21 ns per candidate.
+/// What one cell crossing costs, in predictions of a candidate pair: the cell-side sweep of the
+/// bench chapter's step 11 at ρ_A = 0.05 (N = 10⁴) fits about 115 ns per crossing and 21 ns per
+/// candidate.
 const CROSSING_OVER_CANDIDATE: f64 = 5.6;
 
 /// Below this multiple of the interaction range the cost model's optimum is too shallow to be worth
-/// a different grid (at ρ_A = 0.16, where the optimum is 1.3 σ, square cells of 1.15 σ to 1.5 σ
-/// measured within −3 % to +4 % of the capped grid of 2 σ × σ).
+/// a different grid (at ρ_A = 0.16, where the optimum is 1.28 σ, square cells of 1.15 σ to 1.5 σ
+/// measured within −2 % to +4 % of the capped grid of 2 σ × σ).
 const DILUTE_FACTOR: f64 = 1.5;
 
-/// The default cell side for `n` disks in an `l[0] × l[1]` box with interaction range `range`.
+/// The cell side D that makes a collision cheapest in a gas of `density` disks per unit area, with
+/// the interaction range `range` taken as their hard-disk diameter.
 ///
-/// Cells of the range are the smallest the method allows (§1.3), and the fastest in dense gases.
-/// In a dilute gas they make a disk cross many cells per free path: a side D costs per collision
-/// X = (8/π) ℓ/D crossings (two free paths of Enskog's mean free path ℓ, eq 29 and Table 4 with χ
-/// from eq 5, each crossing (4/π) ℓ/D cell sides on average) and 18 n D² + 3 X n D² candidate
-/// predictions (both partners against nine cells, each crossing against three new ones). With a crossing worth r candidates,
-/// the cost r X + 18 n D² + 3 X n D² is least where 36 n D³ + 3 n X_ℓ D² = r X_ℓ, X_ℓ = (8/π) ℓ.
-/// That side is used where it is at least 1.5 times the range (ρ_A below about 0.13 for hard
-/// disks): 2.85 σ at ρ_A = 0.05 (N = 10⁴: 6–12 % faster than the capped grid of 2 σ), 1.8 σ at 0.1.
-/// The range is taken as the hard-disk diameter for ℓ; it is the one size every scene has, and any
-/// side from the range up gives the same dynamics in kind. Along a periodic axis the side stays
-/// within a third of the box.
-pub fn default_side(l: [f64; 2], periodic: [bool; 2], range: f64, n: usize) -> f64 {
-    let area = l[0] * l[1];
-    if !(range > 0.0 && area > 0.0 && n > 0) {
-        return range;
-    }
-    let density = n as f64 / area;
+/// Per collision a disk crosses X = (8/π) ℓ/D cell sides (two free paths of Enskog's mean free path
+/// ℓ, eq 29 and Table 4 with χ from eq 5, each crossing (4/π) ℓ/D sides on average), and the engine
+/// predicts against 18 n D² + 3 X n D² candidates (both partners against nine cells, each crossing
+/// against three new ones). With a crossing worth r candidates, the cost r X + 18 n D² + 3 X n D²
+/// is least where 36 n D³ + 3 n X_ℓ D² = r X_ℓ, with X_ℓ = (8/π) ℓ.
+fn cost_model_side(density: f64, range: f64) -> f64 {
     let rho_a = std::f64::consts::FRAC_PI_4 * density * range * range;
-    if rho_a >= 1.0 {
-        return range;
-    }
     let free_path =
         crate::theory::mean_free_path(rho_a, crate::theory::chi_henderson(rho_a), range);
     let x_l = 8.0 / std::f64::consts::PI * free_path;
-    let excess = |d: f64| {
-        36.0 * density * d * d * d + 3.0 * density * x_l * d * d - CROSSING_OVER_CANDIDATE * x_l
-    };
-    // the cost's slope grows with D: bisect between 0 and the root of its first term alone
-    let (mut lo, mut hi) = (
-        0.0,
-        (CROSSING_OVER_CANDIDATE * x_l / (36.0 * density)).cbrt(),
-    );
+    let r = CROSSING_OVER_CANDIDATE;
+    let excess = |d: f64| 36.0 * density * d * d * d + 3.0 * density * x_l * d * d - r * x_l;
+    // the left side grows with D: bisect between 0 and the root of its first term alone
+    let (mut lo, mut hi) = (0.0, (r * x_l / (36.0 * density)).cbrt());
     for _ in 0..64 {
         let mid = 0.5 * (lo + hi);
         if excess(mid) > 0.0 {
@@ -94,17 +78,39 @@ pub fn default_side(l: [f64; 2], periodic: [bool; 2], range: f64, n: usize) -> f
             lo = mid
         }
     }
-    let best = (0..2)
-        .filter(|&a| periodic[a])
-        .fold(hi, |d, a| d.min(l[a] / (3.0 * (1.0 + 2.0 * SIDE_MARGIN))));
-    if best >= DILUTE_FACTOR * range {
-        best
-    } else {
-        range
-    }
+    hi
 }
 
 impl Cells {
+    /// The default cell side for `n` disks in an `l[0] × l[1]` box with interaction range `range`.
+    ///
+    /// Cells of the range are the smallest the method allows (§1.3), and the fastest in dense
+    /// gases. In a dilute gas they make a disk cross many cells per free path, and the side of the
+    /// cost model (`cost_model_side`, above) is used instead where it is at least 1.5 times the range
+    /// (ρ_A below about 0.13 for hard disks): 2.85 σ at ρ_A = 0.05 (N = 10⁴: 6–12 % faster than
+    /// the capped grid of 2 σ), 1.8 σ at 0.1. Along a periodic axis the side stays within a third
+    /// of the box. Any side from the range up gives the same dynamics in kind; only the round-off,
+    /// and the speed, differ.
+    pub fn default_side(l: [f64; 2], periodic: [bool; 2], range: f64, n: usize) -> f64 {
+        let area = l[0] * l[1];
+        let density = n as f64 / area;
+        if !(range > 0.0 && area > 0.0 && n > 0)
+            || std::f64::consts::FRAC_PI_4 * density * range * range >= 1.0
+        {
+            return range;
+        }
+        let best = (0..2)
+            .filter(|&a| periodic[a])
+            .fold(cost_model_side(density, range), |d, a| {
+                d.min(l[a] / (3.0 * (1.0 + 2.0 * SIDE_MARGIN)))
+            });
+        if best >= DILUTE_FACTOR * range {
+            best
+        } else {
+            range
+        }
+    }
+
     /// A grid over an `l[0] × l[1]` box with cells no smaller than `range`, for `n` disks.
     ///
     /// Along a periodic axis at least three cells are needed (so that the neighbourhood of a cell holds
@@ -414,7 +420,7 @@ mod tests {
     /// The default side for N = 10⁴ unit disks at area density `rho_a` in a periodic square box.
     fn side_at(rho_a: f64) -> f64 {
         let l = (10_000.0 * std::f64::consts::FRAC_PI_4 / rho_a).sqrt();
-        default_side([l, l], [true, true], 1.0, 10_000)
+        Cells::default_side([l, l], [true, true], 1.0, 10_000)
     }
 
     #[test]
@@ -428,25 +434,30 @@ mod tests {
         // wider as the gas thins, and the same in every unit of length
         let sides: Vec<f64> = [0.12, 0.1, 0.05, 0.02, 0.01].map(side_at).into();
         assert!(sides.windows(2).all(|w| w[0] < w[1]), "{sides:?}");
+        // the model's optimum passes 1.5 σ near ρ_A = 0.13; at 0.16 it is 1.28 σ, too close to σ
+        assert!(side_at(0.125) > 1.5 && side_at(0.135) == 1.0);
+        let n = |rho_a: f64| rho_a / std::f64::consts::FRAC_PI_4;
+        let at_016 = cost_model_side(n(0.16), 1.0);
+        assert!((1.27..1.29).contains(&at_016), "{at_016}");
         let l = (10_000.0 * std::f64::consts::FRAC_PI_4 / 0.05).sqrt();
-        let scaled = default_side([3.0 * l, 3.0 * l], [true, true], 3.0, 10_000);
+        let scaled = Cells::default_side([3.0 * l, 3.0 * l], [true, true], 3.0, 10_000);
         assert!((scaled / 3.0 - s05).abs() < 1e-12 * s05);
     }
 
     #[test]
     fn the_default_side_leaves_three_cells_on_a_periodic_axis_and_takes_any_box() {
         // 50 disks in a 200 × 15 box: the cost model wants cells of about 6.7
-        let d = default_side([200.0, 15.0], [true, true], 1.0, 50);
+        let d = Cells::default_side([200.0, 15.0], [true, true], 1.0, 50);
         assert!((d - 5.0).abs() < 1e-9, "{d}");
         assert_eq!(
             Cells::new([200.0, 15.0], [true, true], d, 50).map(|c| c.m),
             Ok([40, 3])
         );
         // a walled short axis does not limit it
-        let walled = default_side([200.0, 15.0], [true, false], 1.0, 50);
+        let walled = Cells::default_side([200.0, 15.0], [true, false], 1.0, 50);
         assert!((6.5..7.0).contains(&walled), "{walled}");
-        assert_eq!(default_side([10.0, 10.0], [true, true], 1.0, 0), 1.0);
-        assert_eq!(default_side([0.5, 0.5], [false, false], 1.0, 3), 1.0);
+        assert_eq!(Cells::default_side([10.0, 10.0], [true, true], 1.0, 0), 1.0);
+        assert_eq!(Cells::default_side([0.5, 0.5], [false, false], 1.0, 3), 1.0);
     }
 
     #[test]

@@ -5,7 +5,7 @@
 //! and put the new local minima back into the queue (5).
 use serde::{Deserialize, Serialize};
 
-use crate::cells::{self, Candidates, Cells, NONE, Neighbour};
+use crate::cells::{Candidates, Cells, NONE, Neighbour};
 use crate::error::InputError;
 use crate::fel::{Cbt4, Event, EventLists, EventQueue, MAX_DISKS, Target};
 use crate::flight::{Flight, Free};
@@ -46,7 +46,7 @@ pub struct Scene {
     /// disks at contact distance (σ_a + σ_b)/2.
     pub potentials: Vec<PairPotential>,
     /// Smallest side of the algorithm cells (at least the largest interaction range); `None` for
-    /// the default, [`cells::default_side`]: the range, or wider in a dilute gas.
+    /// the default, [`Cells::default_side`]: the range, or wider in a dilute gas.
     pub cell_side: Option<f64>,
     /// Slots of each disk's event list (1 … 255).
     pub list_capacity: usize,
@@ -277,7 +277,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let periodic = [scene.walls.periodic_axis(0), scene.walls.periodic_axis(1)];
         let side = scene
             .cell_side
-            .unwrap_or_else(|| cells::default_side(l, periodic, range, n));
+            .unwrap_or_else(|| Cells::default_side(l, periodic, range, n));
         if !(side >= range && side.is_finite()) {
             return Err(InputError::range(
                 "cell side",

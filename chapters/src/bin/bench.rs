@@ -180,7 +180,7 @@ fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let capacities = [3usize, 4, 6, 8, 12, 16, 24];
     // requested sides; in a dilute gas the cap of 4N cells makes some grids coarser (at ρ_A = 0.05
     // and N = 10⁴, σ and 2σ both give 2σ × 2σ, 1.5σ gives 3σ × 1.5σ); the default grid
-    // (`engine::cells::default_side`) is measured too
+    // (`engine::cells::Cells::default_side`) is measured too
     let factors = [1.0, 1.25, 1.5, 2.0, 3.0, 4.0];
     let mut rows = Vec::new();
     for &density in &args.densities {
