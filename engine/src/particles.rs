@@ -25,7 +25,12 @@ impl Species {
 }
 
 /// One disk, as the event loop sees it. Kept small and contiguous: the loop touches little else.
+///
+/// Its 56 bytes are padded to 64 and aligned to a cache line, so that every disk lies in one line:
+/// unpadded, six records in eight straddle two lines, and a load or a prefetch of a disk (the
+/// lookahead's, the candidates') brought only part of it.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+#[repr(align(64))]
 pub struct Particle {
     /// Position at time `t`.
     pub r: Vec2,
