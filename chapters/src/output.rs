@@ -55,14 +55,36 @@ impl Summary {
         self.results.insert(key.into(), v);
     }
 
-    /// Writes `summary.json` into `dir`.
+    /// Writes `summary.json` into `dir`, with the machine the run was made on in `"run"`
+    /// ([`machine`]): every rate and wall time in the file belongs to it.
     pub fn write(&self, dir: &Path) -> std::io::Result<PathBuf> {
         ensure_dir(dir)?;
         let path = dir.join("summary.json");
-        let v = json!({ "inputs": self.inputs, "run": self.run, "results": self.results });
+        let mut run = self.run.clone();
+        run.insert("machine".into(), machine().into());
+        let v = json!({ "inputs": self.inputs, "run": run, "results": self.results });
         std::fs::write(&path, serde_json::to_string_pretty(&v)? + "\n")?;
         Ok(path)
     }
+}
+
+/// The processor this program runs on and how many cores it may use, e.g. "AMD EPYC (family 25,
+/// model 1), 2 cores": the first processor of `/proc/cpuinfo` ("unknown processor" where there is
+/// none). The model name alone does not tell a processor's generations apart.
+pub fn machine() -> String {
+    let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
+    let field = |key: &str| {
+        cpuinfo.lines().find_map(|l| {
+            let (k, v) = l.split_once(':')?;
+            (k.trim() == key).then(|| v.trim().to_string())
+        })
+    };
+    let mut name = field("model name").unwrap_or_else(|| "unknown processor".into());
+    if let (Some(family), Some(model)) = (field("cpu family"), field("model")) {
+        name += &format!(" (family {family}, model {model})");
+    }
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    format!("{name}, {cores} cores")
 }
 
 /// Writes a CSV file with a header row and numeric rows.

@@ -34,6 +34,12 @@ fn quick_run_writes_the_documented_outputs_and_agrees_with_theory() {
         );
     }
     assert!(summary["run"]["collisions_per_second"].as_f64().unwrap() > 0.0);
+    // the rate names the processor it was measured on
+    let machine = summary["run"]["machine"].as_str().unwrap();
+    assert!(
+        machine.ends_with(" cores") && machine.len() > 8,
+        "{machine}"
+    );
     // the exact identity between pressure and collision rate holds within 4 error bars
     let id = &summary["results"]["identity_residual"];
     assert!(id["value"].as_f64().unwrap().abs() < 4.0 * id["stderr"].as_f64().unwrap());

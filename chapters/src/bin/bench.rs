@@ -619,10 +619,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summary.input("seed", args.seed);
     summary.input("quick", args.quick);
     summary.run("wall_seconds", wall);
-    summary.run(
-        "machine",
-        "2-core Xeon (this project's CI machine), one core per run",
-    );
+    summary.run("cores_per_run", 1);
     if let Some(p) = points
         .iter()
         .find(|p| p.queue == "cbt4" && p.n == 10_000 && p.density == 0.3)
