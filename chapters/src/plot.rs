@@ -160,6 +160,40 @@ impl Chart {
         };
         (pad(x0, x1), pad(y0.min(0.0).max(y0 - (y1 - y0)), y1))
     }
+
+    /// The corner of the plotting area (`width` × `height` pixels, spanning `ranges`) where the
+    /// legend hides the fewest points: the upper right unless another corner hides fewer.
+    fn legend_corner(
+        &self,
+        ((x0, x1), (y0, y1)): ((f64, f64), (f64, f64)),
+        (width, height): (u32, u32),
+    ) -> SeriesLabelPosition {
+        let labelled = self.series.iter().filter(|s| !s.label.is_empty());
+        let chars = labelled.clone().map(|s| s.label.chars().count()).max();
+        // the legend's size, as drawn with 16-pixel labels, in fractions of the plotting area
+        let w = (40.0 + 9.0 * chars.unwrap_or(0) as f64) / width.max(1) as f64;
+        let h = (12.0 + 22.0 * labelled.count() as f64) / height.max(1) as f64;
+        let hidden = |right: bool, upper: bool| {
+            let points = self.series.iter().flat_map(|s| s.points.iter());
+            points
+                .filter(|&&(x, y)| {
+                    let (u, v) = ((x - x0) / (x1 - x0), (y - y0) / (y1 - y0));
+                    let across = if right { u > 1.0 - w } else { u < w };
+                    let along = if upper { v > 1.0 - h } else { v < h };
+                    across && along
+                })
+                .count()
+        };
+        [
+            (SeriesLabelPosition::UpperRight, true, true),
+            (SeriesLabelPosition::UpperLeft, false, true),
+            (SeriesLabelPosition::LowerRight, true, false),
+            (SeriesLabelPosition::LowerLeft, false, false),
+        ]
+        .into_iter()
+        .min_by_key(|&(_, right, upper)| hidden(right, upper))
+        .map_or(SeriesLabelPosition::UpperRight, |(corner, _, _)| corner)
+    }
 }
 
 impl Figure for Chart {
@@ -217,12 +251,13 @@ impl Figure for Chart {
             });
         }
         if self.series.iter().any(|s| !s.label.is_empty()) {
+            let corner = self.legend_corner(self.ranges(), chart.plotting_area().dim_in_pixel());
             chart
                 .configure_series_labels()
                 .background_style(WHITE.mix(0.85))
                 .border_style(BLACK)
                 .label_font(("sans-serif", 16))
-                .position(SeriesLabelPosition::UpperRight)
+                .position(corner)
                 .draw()?;
         }
         area.present()?;
@@ -261,5 +296,43 @@ impl Figure for Panels {
         }
         area.present()?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn chart(points: Vec<(f64, f64)>) -> Chart {
+        Chart {
+            title: "t".into(),
+            x_label: "x".into(),
+            y_label: "y".into(),
+            series: vec![
+                Series::data("falling", points, None),
+                Series::data("", vec![(0.0, 0.0), (1.0, 1.0)], None),
+            ],
+        }
+    }
+
+    #[test]
+    fn the_legend_goes_to_the_corner_that_hides_the_fewest_points() {
+        let at = |c: &Chart| c.legend_corner(c.ranges(), (800, 500));
+        // a falling curve leaves the upper right free, where the legend goes by default
+        let falling = chart((0..50).map(|k| (k as f64, 50.0 - k as f64)).collect());
+        assert!(matches!(at(&falling), SeriesLabelPosition::UpperRight));
+        // points in the right corners and the lower left send it to the upper left, which has
+        // one
+        let crowded: Vec<(f64, f64)> = (0..20)
+            .flat_map(|k| {
+                let x = 0.1 * k as f64;
+                [(45.0 + x, 49.0), (45.0 + x, 1.0), (x, 0.5)]
+            })
+            .chain([(0.0, 50.0)])
+            .collect();
+        assert!(matches!(
+            at(&chart(crowded)),
+            SeriesLabelPosition::UpperLeft
+        ));
     }
 }
