@@ -251,7 +251,8 @@ impl Figure for Chart {
             });
         }
         if self.series.iter().any(|s| !s.label.is_empty()) {
-            let corner = self.legend_corner(self.ranges(), chart.plotting_area().dim_in_pixel());
+            let ranges = ((x0, x1), (y0, y1));
+            let corner = self.legend_corner(ranges, chart.plotting_area().dim_in_pixel());
             chart
                 .configure_series_labels()
                 .background_style(WHITE.mix(0.85))
