@@ -164,6 +164,14 @@ impl EventLists {
         listed.min(h.time)
     }
 
+    /// The earliest listed event of disk `i` (its horizon left out; an empty list gives whatever
+    /// its first slot holds): a hint of what the disk's next event will touch, not the event itself.
+    #[inline]
+    pub fn earliest_hint(&self, i: usize) -> Event {
+        let b = self.base(i);
+        self.slots[b + 1 + self.slots[b].counter as usize]
+    }
+
     /// Adds an event for disk `i`; returns `false` if the list was full and an event was dropped.
     #[inline]
     pub fn push(&mut self, i: usize, e: Event) -> bool {

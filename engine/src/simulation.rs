@@ -420,9 +420,9 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                         self.queue.set(i, self.lists.min_time(i));
                         continue;
                     }
+                    // (the cells around `i` were requested by the previous event's lookahead)
                     self.queue.prefetch(j);
                     self.lists.prefetch(j);
-                    self.cells.prefetch_around(self.particles[i].cell);
                     self.cells.prefetch_around(self.particles[j].cell);
                     self.collide(i, j, obs);
                     Outcome::Collision(self.id(i), self.id(j))
@@ -523,6 +523,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             (Some(j), Some(i))
         };
         self.predict_all(i, skip_j);
+        self.prefetch_ahead();
         self.predict_all(j, skip_i);
         self.queue.set(i, self.lists.min_time(i));
         self.queue.set(j, self.lists.min_time(j));
@@ -578,7 +579,6 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         // everything the move and the gathering below touch, at once (the row beyond is among the
         // rows around the new cell)
         self.cells.prefetch_around(new);
-        self.cells.prefetch_links(i);
         self.advance(i, obs);
         self.near.clear();
         if wraps {
@@ -589,6 +589,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.cells.insert(i, self.cells.index(new));
         self.particles[i].cell = new;
         self.counters.crossings += 1;
+        self.prefetch_ahead();
         // the row (or column) of three cells beyond the new one
         let ahead = self.cells.line_through(axis, new[axis]).beyond(upper);
         if let Some(ahead) = ahead {
@@ -609,13 +610,34 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
 
     /// Takes the root's disk out of the queue until its event is done (see
     /// [`EventQueue::take_root`]), and starts loading the disk of the new root, the next event's
-    /// most likely: when that event comes, its disk is in the cache.
+    /// most likely: its record, list, tree path and cell links (a crossing's first reads). When
+    /// that event comes, they are in the cache; [`prefetch_ahead`](Self::prefetch_ahead) follows
+    /// them up.
     #[inline]
     fn take_root(&mut self) {
         if let Some(u) = self.queue.take_root().filter(|&u| u < self.particles.len()) {
             crate::memory::prefetch(&self.particles[u]);
             self.lists.prefetch(u);
             self.queue.prefetch(u);
+            self.cells.prefetch_links(u);
+        }
+    }
+
+    /// The second stage of the lookahead, issued halfway through an event: the next event's disk
+    /// and list, requested by [`take_root`](Self::take_root) when this event began, have arrived,
+    /// so its cell and its likely partner are known. Start loading the heads of the cells around
+    /// it and the partner's record, which the next event's first lines wait on otherwise.
+    #[inline]
+    fn prefetch_ahead(&mut self) {
+        let (u, time) = self.queue.peek();
+        if u >= self.particles.len() || time == f64::INFINITY {
+            return;
+        }
+        self.cells.prefetch_around(self.particles[u].cell);
+        if let Target::Disk { partner, .. } = self.lists.earliest_hint(u).target()
+            && let Some(p) = self.particles.get(partner as usize)
+        {
+            crate::memory::prefetch(p);
         }
     }
 

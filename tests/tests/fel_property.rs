@@ -82,7 +82,7 @@ proptest! {
     }
 
     #[test]
-    fn event_lists_pop_in_time_order_and_recover_dropped_events_at_the_horizon(
+    fn event_lists_pop_in_time_order_as_hinted_and_recover_dropped_events_at_the_horizon(
         times in prop::collection::vec(0.0f64..100.0, 1..40),
         capacity in 1usize..8,
     ) {
@@ -95,7 +95,13 @@ proptest! {
         sorted.sort_by(f64::total_cmp);
         let mut last = f64::NEG_INFINITY;
         let mut popped = 0;
-        while let Some(e) = lists.pop_min(0) {
+        loop {
+            // the hint the lookahead reads names the event that comes out next (but the horizon)
+            let hint = lists.earliest_hint(0);
+            let Some(e) = lists.pop_min(0) else { break };
+            if e.target() != Target::Repredict {
+                prop_assert_eq!((hint.time, hint.target()), (e.time, e.target()));
+            }
             prop_assert!(e.time >= last);
             last = e.time;
             if e.target() == Target::Repredict {
