@@ -2,8 +2,9 @@
 //! relaxed for 20 collisions per disk, then timed over 5·10⁶ collisions.
 //!
 //! `cargo run --release -p engine --example speed -- N RHO [M]` (defaults 10000 0.3). With `M`, the
-//! timed run also feeds an M × M observation mesh, to show what measuring costs. The numbers in the
-//! book's engine chapter come from this command; the `bench` binary (issue 9) will supersede it.
+//! timed run also feeds an M × M observation mesh, to show what measuring costs. The book's speed
+//! chapter compares engines with it, step by step (`book/speed-pairs.sh` runs two builds at once);
+//! the `bench` binary compares the event queues.
 use engine::{Free, Mesh, Simulation, init};
 
 fn main() {
