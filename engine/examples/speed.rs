@@ -7,19 +7,21 @@
 //! the `bench` binary compares the event queues.
 use engine::{Free, Mesh, Simulation, init};
 
+/// Argument `k`, if given; one that does not parse is an error, exit code 2.
+fn arg<T: std::str::FromStr>(args: &[String], k: usize, what: &str) -> Option<T> {
+    args.get(k).map(|s| {
+        s.parse().unwrap_or_else(|_| {
+            eprintln!("error: {what}, got {s} (usage: speed [N] [RHO] [M])");
+            std::process::exit(2)
+        })
+    })
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
-    let n: usize = args
-        .get(1)
-        .map_or(Ok(10_000), |s| s.parse())
-        .expect("N: a positive integer");
-    let rho: f64 = args
-        .get(2)
-        .map_or(Ok(0.3), |s| s.parse())
-        .expect("RHO: a density below 0.9");
-    let mesh: Option<usize> = args
-        .get(3)
-        .map(|s| s.parse().expect("M: a positive integer"));
+    let n: usize = arg(&args, 1, "N: a number of disks (a positive integer)").unwrap_or(10_000);
+    let rho: f64 = arg(&args, 2, "RHO: an area density (a number)").unwrap_or(0.3);
+    let mesh: Option<usize> = arg(&args, 3, "M: mesh cells per side (a positive integer)");
     let (scene, disks) = init::periodic_lattice_gas(n, rho, 1).unwrap_or_else(|e| {
         eprintln!("error: {e}");
         std::process::exit(2)
@@ -31,7 +33,10 @@ fn main() {
     match mesh {
         None => sim.run_collisions(5_000_000, &mut ()),
         Some(m) => {
-            let mut mesh = Mesh::new([m, m], &mut sim).expect("a valid mesh");
+            let mut mesh = Mesh::new([m, m], &mut sim).unwrap_or_else(|e| {
+                eprintln!("error: {e}");
+                std::process::exit(2)
+            });
             sim.run_collisions(5_000_000, &mut mesh);
             mesh.close_block(&mut sim);
         }

@@ -154,6 +154,14 @@ pub struct WallTally {
 /// Rebase the clocks after this many events per disk (keeps event times O(1), so no digits are lost).
 const REBASE_EVENTS_PER_DISK: u64 = 16;
 
+/// From this many disks on, the lookahead has its second stage ([`Simulation::prefetch_ahead`]).
+/// Below, the arrays (about 330 bytes per disk, 16 MB here) fit in the last-level cache, the
+/// next event's lines come from there in time anyway, and the stage only adds its work: on the
+/// Intel Xeon, N = 10⁴ ran a median 8 % faster without it (faster in 19 pairs of 20), 3·10⁴ a
+/// median 10 % (7 of 12), and at 10⁵ it made no difference; on the AMD EPYC it gave 5 % at 10⁵;
+/// on both, 6–7 % at 10⁶ (the bench chapter, steps 14 and 15).
+const SECOND_STAGE_DISKS: usize = 50_000;
+
 /// The simulator: disks in a box under a law of flight `F`, with future event list queue `Q` (by
 /// default the tournament tree of the notes with four children per node, [`Cbt4`]).
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -420,9 +428,12 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                         self.queue.set(i, self.lists.min_time(i));
                         continue;
                     }
-                    // (the cells around `i` were requested by the previous event's lookahead)
                     self.queue.prefetch(j);
                     self.lists.prefetch(j);
+                    // (in large systems the previous event's lookahead requested the cells around `i`)
+                    if !self.second_stage() {
+                        self.cells.prefetch_around(self.particles[i].cell);
+                    }
                     self.cells.prefetch_around(self.particles[j].cell);
                     self.collide(i, j, obs);
                     Outcome::Collision(self.id(i), self.id(j))
@@ -627,8 +638,13 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// and list, requested by [`take_root`](Self::take_root) when this event began, have arrived,
     /// so its cell and its likely partner are known. Start loading the heads of the cells around
     /// it and the partner's record, which the next event's first lines wait on otherwise.
+    ///
+    /// Only from [`SECOND_STAGE_DISKS`] disks on; below, the test is a branch that never misses.
     #[inline]
     fn prefetch_ahead(&mut self) {
+        if !self.second_stage() {
+            return;
+        }
         let (u, time) = self.queue.peek();
         if u >= self.particles.len() || time == f64::INFINITY {
             return;
@@ -639,6 +655,12 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         {
             crate::memory::prefetch(p);
         }
+    }
+
+    /// Whether the system is large enough for the lookahead's second stage to pay.
+    #[inline]
+    fn second_stage(&self) -> bool {
+        self.particles.len() >= SECOND_STAGE_DISKS
     }
 
     /// Brings disk `i` to the present along its flight (lazy update, Fig. 2 step 2).
