@@ -296,6 +296,56 @@ impl Cells {
         }
     }
 
+    /// The nine cells around `c` (itself included), row by row from below and each row from the
+    /// left, the order of [`line_through`](Self::line_through) taken along y then x, if none of
+    /// them lies across a side of the box: then every periodic shift is zero and the indices are
+    /// `c`'s plus fixed offsets. `None` for a cell on the edge of the grid.
+    #[inline]
+    pub fn interior_block(&self, c: [u32; 2]) -> Option<[usize; 9]> {
+        let inside = |a: usize| c[a] > 0 && c[a] as usize + 1 < self.m[a];
+        if !(inside(0) && inside(1)) {
+            return None;
+        }
+        let (mid, row) = (self.index(c), self.m[0]);
+        let (below, above) = (mid - row, mid + row);
+        Some([
+            below - 1,
+            below,
+            below + 1,
+            mid - 1,
+            mid,
+            mid + 1,
+            above - 1,
+            above,
+            above + 1,
+        ])
+    }
+
+    /// The three cells beyond interior cell `c` on its upper or lower side along `axis`, in the
+    /// order of [`line_through`](Self::line_through) across it, if `c` is not on the edge of the
+    /// grid (see [`interior_block`](Self::interior_block)): then none of them lies across a side
+    /// of the box.
+    #[inline]
+    pub fn interior_line_beyond(
+        &self,
+        c: [u32; 2],
+        axis: usize,
+        upper: bool,
+    ) -> Option<[usize; 3]> {
+        let inside = |a: usize| c[a] > 0 && c[a] as usize + 1 < self.m[a];
+        if !(inside(0) && inside(1)) {
+            return None;
+        }
+        let (along, across) = if axis == 0 {
+            (1, self.m[0])
+        } else {
+            (self.m[0], 1)
+        };
+        let mid = self.index(c);
+        let centre = if upper { mid + along } else { mid - along };
+        Some([centre - across, centre, centre + across])
+    }
+
     /// Coordinates reached by leaving cell `c` through its side on `axis` (`upper` or lower), and
     /// whether that wraps around a periodic boundary. `None` at a wall.
     #[inline]
@@ -458,6 +508,64 @@ mod tests {
         assert!((6.5..7.0).contains(&walled), "{walled}");
         assert_eq!(Cells::default_side([10.0, 10.0], [true, true], 1.0, 0), 1.0);
         assert_eq!(Cells::default_side([0.5, 0.5], [false, false], 1.0, 3), 1.0);
+    }
+
+    #[test]
+    fn interior_cells_name_the_same_neighbours_in_the_same_order_as_the_general_lines() {
+        // periodic and walled grids, down to three cells along an axis (one interior column)
+        for (l, periodic) in [
+            ([7.0, 4.0], [true, true]),
+            ([3.0, 9.0], [false, true]),
+            ([5.0, 5.0], [false, false]),
+            ([6.0, 2.0], [true, false]),
+        ] {
+            let cells = Cells::new(l, periodic, 1.0, 10).expect("a valid grid");
+            for y in 0..cells.m[1] as u32 {
+                for x in 0..cells.m[0] as u32 {
+                    let c = [x, y];
+                    let edge = |a: usize| c[a] == 0 || c[a] as usize + 1 == cells.m[a];
+                    let (xs, ys) = (cells.line_through(0, x), cells.line_through(1, y));
+                    let around: Vec<Neighbour> = ys
+                        .steps()
+                        .iter()
+                        .flat_map(|&yy| xs.steps().iter().map(move |&xx| (xx, yy)))
+                        .map(|(xx, yy)| cells.neighbour(xx, yy))
+                        .collect();
+                    let Some(block) = cells.interior_block(c) else {
+                        assert!(edge(0) || edge(1), "cell {c:?} of {:?}", cells.m);
+                        for (axis, upper) in [(0, false), (0, true), (1, false), (1, true)] {
+                            assert_eq!(cells.interior_line_beyond(c, axis, upper), None);
+                        }
+                        continue;
+                    };
+                    assert!(!edge(0) && !edge(1));
+                    assert_eq!(around.len(), 9);
+                    for (nb, cell) in around.iter().zip(block) {
+                        assert_eq!((nb.cell, nb.shift), (cell, Vec2::ZERO), "around {c:?}");
+                    }
+                    for (axis, upper) in [(0, false), (0, true), (1, false), (1, true)] {
+                        let ahead = cells.line_through(axis, c[axis]).beyond(upper);
+                        let ahead = ahead.expect("an interior cell has cells beyond");
+                        let beside = cells.line_through(1 - axis, c[1 - axis]);
+                        let general: Vec<usize> = beside
+                            .steps()
+                            .iter()
+                            .map(|&b| {
+                                let nb = if axis == 0 {
+                                    cells.neighbour(ahead, b)
+                                } else {
+                                    cells.neighbour(b, ahead)
+                                };
+                                assert_eq!(nb.shift, Vec2::ZERO);
+                                nb.cell
+                            })
+                            .collect();
+                        let line = cells.interior_line_beyond(c, axis, upper);
+                        assert_eq!(line.map(Vec::from), Some(general), "beyond {c:?}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

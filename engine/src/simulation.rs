@@ -602,8 +602,13 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.counters.crossings += 1;
         self.prefetch_ahead();
         // the row (or column) of three cells beyond the new one
-        let ahead = self.cells.line_through(axis, new[axis]).beyond(upper);
-        if let Some(ahead) = ahead {
+        if let Some(line) = self.cells.interior_line_beyond(new, axis, upper) {
+            // most cells: no shifts, no walls, the same three cells in the same order as below
+            for cell in line {
+                let shift = Vec2::ZERO;
+                self.gather(i, Neighbour { cell, shift }, None);
+            }
+        } else if let Some(ahead) = self.cells.line_through(axis, new[axis]).beyond(upper) {
             let line = self.cells.line_through(1 - axis, new[1 - axis]);
             for &beside in line.steps() {
                 let nb = if axis == 0 {
@@ -679,14 +684,22 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// next boundary (cell side or wall). `skip` is a partner known not to be met first.
     fn predict_all(&mut self, i: usize, skip: Option<usize>) {
         let c = self.particles[i].cell;
-        let (xs, ys) = (
-            self.cells.line_through(0, c[0]),
-            self.cells.line_through(1, c[1]),
-        );
         self.near.clear();
-        for &y in ys.steps() {
-            for &x in xs.steps() {
-                self.gather(i, self.cells.neighbour(x, y), skip);
+        if let Some(block) = self.cells.interior_block(c) {
+            // most cells: no shifts, no walls, the same nine cells in the same order as below
+            for cell in block {
+                let shift = Vec2::ZERO;
+                self.gather(i, Neighbour { cell, shift }, skip);
+            }
+        } else {
+            let (xs, ys) = (
+                self.cells.line_through(0, c[0]),
+                self.cells.line_through(1, c[1]),
+            );
+            for &y in ys.steps() {
+                for &x in xs.steps() {
+                    self.gather(i, self.cells.neighbour(x, y), skip);
+                }
             }
         }
         self.predict_near(i);
@@ -698,7 +711,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// Most cells hold no disk or one, at random, so the walk of a cell's list is written with its
     /// first step unconditional: the first entry (perhaps [`NONE`]) is written and kept or not by a
     /// select, and the only branch, "is there a second disk?", is almost always "no".
-    #[inline]
+    #[inline(always)]
     fn gather(&mut self, i: usize, nb: Neighbour, skip: Option<usize>) {
         let (near, particles, cells) = (&mut self.near, &self.particles, &self.cells);
         let skip = skip.map_or(NONE, |s| s as u32);
