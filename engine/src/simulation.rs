@@ -833,13 +833,21 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.species[self.particles[i].species as usize].mass
     }
 
-    /// The separation vector reduced to its nearest periodic image.
+    /// The separation of two colliding disks reduced to its nearest periodic image.
+    ///
+    /// Both disks lie in the box (within round-off of its sides), so along a periodic axis the
+    /// separation is within one period of its image, and the image of a pair that meets is within
+    /// the interaction range of zero, at most L/3 (three cells of at least the range per periodic
+    /// axis). So one period is added or taken away, by a select: baseline x86-64 has no rounding
+    /// instruction, and `round` is a call to the C library. The numbers are those of
+    /// x − L·round(x/L), since such a separation is never within L/6 of ±L/2.
     #[inline]
     fn nearest_image(&self, mut r: Vec2) -> Vec2 {
         for a in 0..2 {
             if self.periodic[a] {
-                let x = r.get_mut(a);
-                *x -= self.l[a] * (*x / self.l[a]).round();
+                let (x, l) = (r.get_mut(a), self.l[a]);
+                let wrapped = if *x > 0.0 { *x - l } else { *x + l };
+                *x = std::hint::select_unpredictable(x.abs() > 0.5 * l, wrapped, *x);
             }
         }
         r
