@@ -296,17 +296,21 @@ impl Cells {
         }
     }
 
+    /// The index of cell `c` if it is off the edge of the grid (so its neighbours are its index
+    /// plus fixed offsets, with no side of the box between), `None` on the edge.
+    #[inline]
+    fn interior_index(&self, c: [u32; 2]) -> Option<usize> {
+        let inside = |a: usize| c[a] > 0 && c[a] as usize + 1 < self.m[a];
+        (inside(0) && inside(1)).then(|| self.index(c))
+    }
+
     /// The nine cells around `c` (itself included), row by row from below and each row from the
     /// left, the order of [`line_through`](Self::line_through) taken along y then x, if none of
     /// them lies across a side of the box: then every periodic shift is zero and the indices are
     /// `c`'s plus fixed offsets. `None` for a cell on the edge of the grid.
     #[inline]
     pub fn interior_block(&self, c: [u32; 2]) -> Option<[usize; 9]> {
-        let inside = |a: usize| c[a] > 0 && c[a] as usize + 1 < self.m[a];
-        if !(inside(0) && inside(1)) {
-            return None;
-        }
-        let (mid, row) = (self.index(c), self.m[0]);
+        let (mid, row) = (self.interior_index(c)?, self.m[0]);
         let (below, above) = (mid - row, mid + row);
         Some([
             below - 1,
@@ -332,16 +336,12 @@ impl Cells {
         axis: usize,
         upper: bool,
     ) -> Option<[usize; 3]> {
-        let inside = |a: usize| c[a] > 0 && c[a] as usize + 1 < self.m[a];
-        if !(inside(0) && inside(1)) {
-            return None;
-        }
+        let mid = self.interior_index(c)?;
         let (along, across) = if axis == 0 {
             (1, self.m[0])
         } else {
             (self.m[0], 1)
         };
-        let mid = self.index(c);
         let centre = if upper { mid + along } else { mid - along };
         Some([centre - across, centre, centre + across])
     }

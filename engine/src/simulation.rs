@@ -155,7 +155,7 @@ pub struct WallTally {
 const REBASE_EVENTS_PER_DISK: u64 = 16;
 
 /// From this many disks on, the lookahead has its second stage ([`Simulation::prefetch_ahead`]).
-/// Below, the arrays (about 330–350 bytes per disk, 17 MB here) fit in the last-level cache, the
+/// Below, the arrays (326 bytes per disk at this N, 16 MB) fit in the last-level cache, the
 /// next event's lines come from there in time anyway, and the stage only adds its work: on the
 /// Intel Xeon, N = 10⁴ ran a median 6 % faster without it (faster in 33 pairs of 44), 3·10⁴ a
 /// median 10 % (7 of 12), and at 10⁵ it made no difference; on the AMD EPYC it gave 5 % at 10⁵;
