@@ -370,7 +370,7 @@ impl Entry {
     const SIGN: u64 = 1 << 63;
 
     #[inline]
-    fn new(time: f64, leaf: u32) -> Self {
+    const fn new(time: f64, leaf: u32) -> Self {
         // + 0.0 turns −0 into +0, which `<` does not tell apart; then positive times get the sign bit
         // set and negative ones are flipped whole, so the integer order is the order of the times
         // (no time is NaN, so no key is 0, which `climb` relies on)
@@ -477,17 +477,41 @@ impl EventQueue for Cbt {
     }
 }
 
-/// The children of one node of a [`Cbt4`], in one cache line.
+/// The children of one node of a [`Cbt4`], in one cache line: their keys, then their leaves
+/// (the slots of one array each, so that a slot's address is the line's plus a scaled index).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[repr(C, align(64))]
-struct Quad([Entry; 4]);
+struct Quad {
+    keys: [u64; 4],
+    leaves: [u32; 4],
+}
 
 impl Quad {
+    const EMPTY: Quad = Quad {
+        keys: [Entry::new(f64::INFINITY, 0).key; 4],
+        leaves: [0; 4],
+    };
+
+    /// The entry in slot `s`.
+    #[inline]
+    fn get(&self, s: usize) -> Entry {
+        Entry {
+            key: self.keys[s],
+            leaf: self.leaves[s],
+        }
+    }
+
+    /// Writes `e` into slot `s`.
+    #[inline]
+    fn put(&mut self, s: usize, e: Entry) {
+        (self.keys[s], self.leaves[s]) = (e.key, e.leaf);
+    }
+
     /// The winner of the four, on equal times the leftmost (the lowest leaf): each match is
     /// played as from a left child (`k` = 0), which keeps its entry on a tie.
     #[inline]
     fn winner(&self) -> Entry {
-        let [a, b, c, d] = self.0;
+        let [a, b, c, d] = [0, 1, 2, 3].map(|s| self.get(s));
         a.climb(b, 0).climb(c.climb(d, 0), 0)
     }
 }
@@ -510,38 +534,33 @@ pub struct Cbt4 {
 }
 
 impl Cbt4 {
-    /// The node with flat index `f`.
-    #[inline]
-    fn node(&mut self, f: usize) -> &mut Entry {
-        &mut self.quads[f / 4].0[f % 4]
-    }
-
     /// As [`Cbt::replay`]: puts `time` at `leaf`, replays the matches up to the root, with `STOP`
     /// ending at the first node whose winner is unchanged, and returns the last winner.
+    ///
+    /// The climb goes by line and slot: node f is slot f mod 4 of line f / 4, and its parent, node
+    /// f / 4 − 1, is the slot of line (f / 4 − 1) / 4 that the next level reads, checks and writes.
+    /// Each level then indexes the array once, and the slots within a line need no check.
     #[inline]
     fn replay<const STOP: bool>(&mut self, leaf: usize, time: f64) -> Entry {
-        let mut f = self.first + leaf;
+        let Cbt4 { first, root, quads } = self;
+        let f = *first + leaf;
+        let (mut line, mut s) = (f / 4, f % 4);
         let mut w = Entry::new(time, leaf as u32);
-        *self.node(f) = w;
         loop {
-            let (q, s) = (&self.quads[f / 4].0, f % 4);
+            let q = &mut quads[line];
+            if STOP && q.get(s) == w {
+                return w;
+            }
+            q.put(s, w);
             // the other pair's match first: it does not wait for w
-            let (a, b) = (q[(s ^ 2) & !1], q[(s ^ 2) | 1]);
-            let other = a.climb(b, 0);
-            w = w.climb(q[s ^ 1], s).climb(other, s >> 1);
-            let parent = if f < 4 {
-                &mut self.root
-            } else {
-                self.node(f / 4 - 1)
-            };
-            if STOP && w == *parent {
+            let pair = (s & 2) ^ 2;
+            let other = q.get(pair).climb(q.get(pair | 1), 0);
+            w = w.climb(q.get(s ^ 1), s).climb(other, s >> 1);
+            if line == 0 {
+                *root = w;
                 return w;
             }
-            *parent = w;
-            if f < 4 {
-                return w;
-            }
-            f = f / 4 - 1;
+            (line, s) = ((line - 1) / 4, (line - 1) % 4);
         }
     }
 }
@@ -559,18 +578,20 @@ impl EventQueue for Cbt4 {
         // (4^d − 1)/3 lines: 4 + 16 + … + 4^d nodes below the root
         let lines = (p - 1) / 3;
         let first = 4 * lines - p;
-        let quads = crate::memory::filled(lines, Quad([Entry::new(f64::INFINITY, 0); 4]));
+        let quads = crate::memory::filled(lines, Quad::EMPTY);
         let mut tree = Cbt4 {
             first,
             root: Entry::new(f64::INFINITY, 0),
             quads,
         };
         for leaf in 0..p {
-            *tree.node(first + leaf) = Entry::new(f64::INFINITY, leaf as u32);
+            let f = first + leaf;
+            tree.quads[f / 4].put(f % 4, Entry::new(f64::INFINITY, leaf as u32));
         }
         // node f's children are line f + 1
         for f in (0..first).rev() {
-            *tree.node(f) = tree.quads[f + 1].winner();
+            let w = tree.quads[f + 1].winner();
+            tree.quads[f / 4].put(f % 4, w);
         }
         tree.root = tree.quads[0].winner();
         tree
