@@ -40,6 +40,17 @@ pub struct Neighbour {
     pub shift: Vec2,
 }
 
+impl Neighbour {
+    /// A cell seen with no shift (no periodic boundary between).
+    #[inline]
+    pub fn unshifted(cell: usize) -> Self {
+        Neighbour {
+            cell,
+            shift: Vec2::ZERO,
+        }
+    }
+}
+
 /// Relative margin by which a cell exceeds its requested side after rounding.
 const SIDE_MARGIN: f64 = 1e-12;
 
@@ -257,6 +268,53 @@ impl Cells {
         }
     }
 
+    /// Writes the disks of the `neighbours` cells, each with its cell's shift, after the
+    /// candidates in `near`, leaving out the disks in `not` ([`NONE`] for none), and requests each
+    /// one's record in `records` from memory as it goes.
+    ///
+    /// Most cells hold no disk or one, at random, so the walk of a cell's list is written with its
+    /// first step unconditional: the first entry (perhaps [`NONE`]) is written and kept or not by a
+    /// select, and the only branch, "is there a second disk?", is almost always "no". The lists,
+    /// the records and the buffer are held as slices and the count in a register for the whole
+    /// neighbourhood: written through the buffer's fields, they were read again at every step.
+    #[inline(always)]
+    pub(crate) fn gather<R>(
+        &self,
+        near: &mut Candidates,
+        neighbours: impl IntoIterator<Item = Neighbour>,
+        not: [u32; 2],
+        records: &[R],
+    ) {
+        let (head, next) = (self.head.as_slice(), self.next.as_slice());
+        // (as checked differences, so that the compiler knows the clamped indices to be in range)
+        let sentinel = next
+            .len()
+            .checked_sub(1)
+            .expect("the links end with a sentinel");
+        let last = records.len().checked_sub(1).expect("a disk to gather for");
+        let mut len = near.len;
+        let mut slots = near.buf.as_mut_slice();
+        for nb in neighbours {
+            let mut k = head[nb.cell];
+            loop {
+                // (for an empty cell this prefetches the last disk: a wasted hint, not a branch)
+                crate::memory::prefetch(&records[(k as usize).min(last)]);
+                if len >= slots.len() {
+                    near.buf.push((k, nb.shift));
+                    slots = near.buf.as_mut_slice();
+                } else {
+                    slots[len] = (k, nb.shift);
+                }
+                len += usize::from((k != NONE) & (k != not[0]) & (k != not[1]));
+                k = next[(k as usize).min(sentinel)];
+                if k == NONE {
+                    break;
+                }
+            }
+        }
+        near.len = len;
+    }
+
     /// The first disk of `cell`'s list, [`NONE`] if it is empty.
     #[inline]
     pub fn first(&self, cell: usize) -> u32 {
@@ -416,18 +474,6 @@ impl Candidates {
         self.len = 0;
     }
 
-    /// Writes `x` after the candidates held, and keeps it if `keep`: a select instead of a branch,
-    /// for a condition that is a coin toss.
-    #[inline]
-    pub(crate) fn push_if(&mut self, x: (u32, Vec2), keep: bool) {
-        if self.len == self.buf.len() {
-            self.buf.push(x);
-        } else {
-            self.buf[self.len] = x;
-        }
-        self.len += usize::from(keep);
-    }
-
     /// The candidates held.
     #[inline]
     pub(crate) fn as_slice(&self) -> &[(u32, Vec2)] {
@@ -569,18 +615,34 @@ mod tests {
     }
 
     #[test]
-    fn candidates_keep_only_what_is_selected_and_reuse_their_storage() {
-        let mut near = Candidates::default();
-        for round in 0..3 {
-            near.clear();
-            for k in 0..6u32 {
-                near.push_if((k, Vec2::new(k as f64, round as f64)), k % 2 == round % 2);
-            }
-            let kept: Vec<u32> = near.as_slice().iter().map(|&(k, _)| k).collect();
-            let expected: Vec<u32> = (0..6).filter(|k| k % 2 == round % 2).collect();
-            assert_eq!(kept, expected);
-            assert!(near.as_slice().iter().all(|&(_, s)| s.y == round as f64));
+    fn gathering_keeps_every_disk_of_the_cells_but_the_excluded_and_reuses_its_storage() {
+        // 12 disks in a 5 × 5 grid: cells 6 and 7 hold three each, 12 holds two, 8 one, 0 three
+        let mut cells = Cells::new([10.0, 10.0], [true, true], 2.0, 12).expect("a valid grid");
+        let homes = [6, 7, 6, 12, 7, 6, 0, 8, 12, 7, 0, 0];
+        for (k, &cell) in homes.iter().enumerate() {
+            cells.insert(k, cell);
         }
-        assert!(near.buf.len() <= 6);
+        let records = [0u8; 12];
+        let shift = |c: usize| Vec2::new(c as f64, -(c as f64));
+        let block = [6, 7, 8, 11, 12, 13, 0];
+        let mut near = Candidates::default();
+        for (round, not) in [[NONE, NONE], [2, NONE], [6, 9], [NONE, NONE]]
+            .iter()
+            .enumerate()
+        {
+            near.clear();
+            let nbs = block.map(|cell| Neighbour {
+                cell,
+                shift: shift(cell),
+            });
+            cells.gather(&mut near, nbs, *not, &records);
+            let expected: Vec<(u32, Vec2)> = (block.iter())
+                .flat_map(|&c| walk(&cells, c).into_iter().map(move |k| (k, shift(c))))
+                .filter(|(k, _)| !not.contains(k))
+                .collect();
+            assert_eq!(near.as_slice(), expected.as_slice(), "round {round}");
+        }
+        // a slot is written only at the count kept so far, at most 12
+        assert!(near.buf.len() <= 13, "{}", near.buf.len());
     }
 }

@@ -602,22 +602,18 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.counters.crossings += 1;
         self.prefetch_ahead();
         // the row (or column) of three cells beyond the new one
-        if let Some(line) = self.cells.interior_line_beyond(new, axis, upper) {
+        let (cells, near, not) = (&self.cells, &mut self.near, [i as u32, NONE]);
+        if let Some(line) = cells.interior_line_beyond(new, axis, upper) {
             // most cells: no shifts, no walls, the same three cells in the same order as below
-            for cell in line {
-                let shift = Vec2::ZERO;
-                self.gather(i, Neighbour { cell, shift }, None);
-            }
-        } else if let Some(ahead) = self.cells.line_through(axis, new[axis]).beyond(upper) {
-            let line = self.cells.line_through(1 - axis, new[1 - axis]);
-            for &beside in line.steps() {
-                let nb = if axis == 0 {
-                    self.cells.neighbour(ahead, beside)
-                } else {
-                    self.cells.neighbour(beside, ahead)
-                };
-                self.gather(i, nb, None);
-            }
+            let line = line.map(Neighbour::unshifted);
+            cells.gather(near, line, not, &self.particles);
+        } else if let Some(ahead) = cells.line_through(axis, new[axis]).beyond(upper) {
+            let beside = cells.line_through(1 - axis, new[1 - axis]);
+            let line = beside.steps().iter().map(|&b| match axis {
+                0 => cells.neighbour(ahead, b),
+                _ => cells.neighbour(b, ahead),
+            });
+            cells.gather(near, line, not, &self.particles);
         }
         self.predict_near(i);
         self.predict_boundary(i);
@@ -685,47 +681,20 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     fn predict_all(&mut self, i: usize, skip: Option<usize>) {
         let c = self.particles[i].cell;
         self.near.clear();
-        if let Some(block) = self.cells.interior_block(c) {
+        let (cells, near) = (&self.cells, &mut self.near);
+        let not = [i as u32, skip.map_or(NONE, |s| s as u32)];
+        if let Some(block) = cells.interior_block(c) {
             // most cells: no shifts, no walls, the same nine cells in the same order as below
-            for cell in block {
-                let shift = Vec2::ZERO;
-                self.gather(i, Neighbour { cell, shift }, skip);
-            }
+            let block = block.map(Neighbour::unshifted);
+            cells.gather(near, block, not, &self.particles);
         } else {
-            let (xs, ys) = (
-                self.cells.line_through(0, c[0]),
-                self.cells.line_through(1, c[1]),
-            );
-            for &y in ys.steps() {
-                for &x in xs.steps() {
-                    self.gather(i, self.cells.neighbour(x, y), skip);
-                }
-            }
+            let (xs, ys) = (cells.line_through(0, c[0]), cells.line_through(1, c[1]));
+            let block = (ys.steps().iter())
+                .flat_map(|&y| xs.steps().iter().map(move |&x| cells.neighbour(x, y)));
+            cells.gather(near, block, not, &self.particles);
         }
         self.predict_near(i);
         self.predict_boundary(i);
-    }
-
-    /// Adds the disks of a neighbouring cell (but not `i` or `skip`) to the candidates in `near`.
-    ///
-    /// Most cells hold no disk or one, at random, so the walk of a cell's list is written with its
-    /// first step unconditional: the first entry (perhaps [`NONE`]) is written and kept or not by a
-    /// select, and the only branch, "is there a second disk?", is almost always "no".
-    #[inline(always)]
-    fn gather(&mut self, i: usize, nb: Neighbour, skip: Option<usize>) {
-        let (near, particles, cells) = (&mut self.near, &self.particles, &self.cells);
-        let skip = skip.map_or(NONE, |s| s as u32);
-        let last = particles.len() - 1;
-        let mut k = cells.first(nb.cell);
-        loop {
-            // (for an empty cell this prefetches the last disk: a wasted hint, not a branch)
-            crate::memory::prefetch(&particles[(k as usize).min(last)]);
-            near.push_if((k, nb.shift), (k != NONE) & (k != i as u32) & (k != skip));
-            k = cells.after(k);
-            if k == NONE {
-                break;
-            }
-        }
     }
 
     /// Predicts the collisions of `i` (already at the present) with the candidates in `near`, each
