@@ -605,7 +605,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let (cells, near, not) = (&self.cells, &mut self.near, [i as u32, NONE]);
         if let Some(line) = cells.interior_line_beyond(new, axis, upper) {
             // most cells: no shifts, no walls, the same three cells in the same order as below
-            let line = line.map(Neighbour::unshifted);
+            let line = line.iter().map(|&cell| Neighbour::unshifted(cell));
             cells.gather(near, line, not, &self.particles);
         } else if let Some(ahead) = cells.line_through(axis, new[axis]).beyond(upper) {
             let beside = cells.line_through(1 - axis, new[1 - axis]);
@@ -685,7 +685,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let not = [i as u32, skip.map_or(NONE, |s| s as u32)];
         if let Some(block) = cells.interior_block(c) {
             // most cells: no shifts, no walls, the same nine cells in the same order as below
-            let block = block.map(Neighbour::unshifted);
+            let block = block.iter().map(|&cell| Neighbour::unshifted(cell));
             cells.gather(near, block, not, &self.particles);
         } else {
             let (xs, ys) = (cells.line_through(0, c[0]), cells.line_through(1, c[1]));
