@@ -409,24 +409,23 @@ impl Cells {
     #[inline]
     pub fn across(&self, c: [u32; 2], axis: usize, upper: bool) -> Option<([u32; 2], bool)> {
         let (m, ca) = (self.m[axis] as u32, c[axis]);
-        let wraps = if upper { ca + 1 == m } else { ca == 0 };
+        // selects throughout, not branches (the side of a crossing is a coin toss), nor a remainder
+        // (an integer division), nor a write through a variable index (a round trip through memory
+        // that the store buffer cannot forward whole)
+        let edge = std::hint::select_unpredictable(upper, m - 1, 0);
+        let wraps = ca == edge;
         if wraps && !self.periodic[axis] {
             return None;
         }
-        // selects, not a remainder (an integer division) and a write through a variable index (a
-        // round trip through memory that the store buffer cannot forward whole)
-        let step = match (upper, wraps) {
-            (true, false) => ca + 1,
-            (true, true) => 0,
-            (false, false) => ca - 1,
-            (false, true) => m - 1,
-        };
+        let inside = std::hint::select_unpredictable(upper, ca + 1, ca.wrapping_sub(1));
+        // past the edge: the opposite edge
+        let step = std::hint::select_unpredictable(wraps, m - 1 - edge, inside);
+        let x_axis = axis == 0;
         Some((
-            if axis == 0 {
-                [step, c[1]]
-            } else {
-                [c[0], step]
-            },
+            [
+                std::hint::select_unpredictable(x_axis, step, c[0]),
+                std::hint::select_unpredictable(x_axis, c[1], step),
+            ],
             wraps,
         ))
     }
@@ -610,6 +609,32 @@ mod tests {
                         assert_eq!(line.map(Vec::from), Some(general), "beyond {c:?}");
                     }
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn a_crossing_reaches_the_next_cell_wraps_on_a_periodic_axis_and_stops_at_a_wall() {
+        // periodic along x (5 cells), walled along y (4 cells)
+        let cells = Cells::new([10.5, 8.5], [true, false], 2.0, 10).expect("a valid grid");
+        assert_eq!(cells.m, [5, 4]);
+        for cx in 0..5u32 {
+            for cy in 0..4u32 {
+                let c = [cx, cy];
+                assert_eq!(
+                    cells.across(c, 0, true),
+                    Some(([(cx + 1) % 5, cy], cx == 4))
+                );
+                assert_eq!(
+                    cells.across(c, 0, false),
+                    Some(([(cx + 4) % 5, cy], cx == 0))
+                );
+                let up = (cy < 3).then_some(([cx, cy + 1], false));
+                let down = (cy > 0).then(|| ([cx, cy - 1], false));
+                assert_eq!(
+                    (cells.across(c, 1, true), cells.across(c, 1, false)),
+                    (up, down)
+                );
             }
         }
     }

@@ -87,10 +87,14 @@ pub fn pair_exit_time(r: Vec2, v: Vec2, radius: f64) -> Option<f64> {
 /// ```
 #[inline]
 pub fn linear_exit_time(x: f64, v: f64, lo: f64, hi: f64) -> Option<(f64, bool)> {
-    // the side is a select, not a branch: the sign of a velocity is a coin toss
-    let upper = v > 0.0;
-    let level = std::hint::select_unpredictable(upper, hi, lo);
-    (v != 0.0).then(|| (((level - x) / v).max(0.0), upper))
+    // The side ahead is reached later than the side behind (at a positive time, the other at a
+    // negative one): the later of the two times is the exit, exactly (level − x)/v for the level
+    // ahead, with no select on the sign of v. That sign is a coin toss, and a select of two floats
+    // compiles to a branch on x86-64, even as `select_unpredictable` or as a select of their bits;
+    // the larger of two floats is one instruction.
+    let (to_hi, to_lo) = ((hi - x) / v, (lo - x) / v);
+    let later = if to_hi > to_lo { to_hi } else { to_lo };
+    (v != 0.0).then(|| (later.max(0.0), v > 0.0))
 }
 
 /// Time to rise a height `d > 0` with upward speed `v` under gravity `g > 0`, if that height is reached.
@@ -135,5 +139,36 @@ pub fn fall_time(d: f64, v: f64, g: f64) -> f64 {
         (v + s) / g
     } else {
         2.0 * d / (s - v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The later of the two sides' times is, to the bit, the time to the side ahead (the
+        /// formula written with a select), also for a coordinate that round-off left just outside.
+        #[test]
+        fn the_exit_is_the_side_ahead_to_the_bit(
+            lo in -1e3f64..1e3,
+            width in 1e-3f64..1e2,
+            at in -1e-9f64..(1.0 + 1e-9),
+            v in prop_oneof![-1e3f64..-1e-6, 1e-6f64..1e3],
+        ) {
+            let hi = lo + width;
+            let x = lo + at * width;
+            let level = if v > 0.0 { hi } else { lo };
+            let expected = (((level - x) / v).max(0.0), v > 0.0);
+            let (t, upper) = linear_exit_time(x, v, lo, hi).expect("a moving coordinate exits");
+            prop_assert_eq!((t.to_bits(), upper), (expected.0.to_bits(), expected.1));
+        }
+    }
+
+    #[test]
+    fn a_coordinate_at_rest_never_exits() {
+        assert_eq!(linear_exit_time(0.5, 0.0, 0.0, 1.0), None);
+        assert_eq!(linear_exit_time(1.0, -0.0, 0.0, 1.0), None);
     }
 }
