@@ -268,9 +268,55 @@ impl Cells {
         }
     }
 
-    /// Writes the disks of the `neighbours` cells, each with its cell's shift, after the
-    /// candidates in `near`, leaving out the disks in `not` ([`NONE`] for none), and requests each
-    /// one's record in `records` from memory as it goes.
+    /// Writes the disks of the nine cells around cell `c` (itself included) after the candidates
+    /// in `near`, each with its periodic shift, leaving out the disks in `not` ([`NONE`] for
+    /// none), and requests each one's record in `records` from memory as it goes. Interior cells
+    /// take their nine cells as fixed offsets ([`interior_block`](Self::interior_block)), the
+    /// others the lines of [`line_through`](Self::line_through): the same cells in the same order.
+    #[inline(always)]
+    pub(crate) fn gather_around<R>(
+        &self,
+        near: &mut Candidates,
+        c: [u32; 2],
+        not: [u32; 2],
+        records: &[R],
+    ) {
+        if let Some(block) = self.interior_block(c) {
+            let block = block.iter().map(|&cell| Neighbour::unshifted(cell));
+            self.gather(near, block, not, records);
+        } else {
+            let (xs, ys) = (self.line_through(0, c[0]), self.line_through(1, c[1]));
+            let block = (ys.steps().iter())
+                .flat_map(|&y| xs.steps().iter().map(move |&x| self.neighbour(x, y)));
+            self.gather(near, block, not, records);
+        }
+    }
+
+    /// As [`gather_around`](Self::gather_around), for the row (or column) of three cells beyond
+    /// cell `c` on its `upper` or lower side along `axis`: the cells a disk that has just crossed
+    /// into `c` has come next to. None past a wall.
+    #[inline(always)]
+    pub(crate) fn gather_beyond<R>(
+        &self,
+        near: &mut Candidates,
+        (c, axis, upper): ([u32; 2], usize, bool),
+        not: [u32; 2],
+        records: &[R],
+    ) {
+        if let Some(line) = self.interior_line_beyond(c, axis, upper) {
+            let line = line.iter().map(|&cell| Neighbour::unshifted(cell));
+            self.gather(near, line, not, records);
+        } else if let Some(ahead) = self.line_through(axis, c[axis]).beyond(upper) {
+            let beside = self.line_through(1 - axis, c[1 - axis]);
+            let line = beside.steps().iter().map(|&b| match axis {
+                0 => self.neighbour(ahead, b),
+                _ => self.neighbour(b, ahead),
+            });
+            self.gather(near, line, not, records);
+        }
+    }
+
+    /// The walk of [`gather_around`](Self::gather_around) over the `neighbours` cells.
     ///
     /// Most cells hold no disk or one, at random, so the walk of a cell's list is written with its
     /// first step unconditional: the first entry (perhaps [`NONE`]) is written and kept or not by a
@@ -278,19 +324,18 @@ impl Cells {
     /// the records and the buffer are held as slices and the count in a register for the whole
     /// neighbourhood: written through the buffer's fields, they were read again at every step.
     #[inline(always)]
-    pub(crate) fn gather<R>(
+    fn gather<R>(
         &self,
         near: &mut Candidates,
         neighbours: impl IntoIterator<Item = Neighbour>,
         not: [u32; 2],
         records: &[R],
     ) {
+        // the lists as slices, with the bounds their clamped indices stay within stated as checked
+        // differences, so that the compiler drops the checks (`first` and `after` read them
+        // through the grid's fields, again after every write to the buffer)
         let (head, next) = (self.head.as_slice(), self.next.as_slice());
-        // (as checked differences, so that the compiler knows the clamped indices to be in range)
-        let sentinel = next
-            .len()
-            .checked_sub(1)
-            .expect("the links end with a sentinel");
+        let sentinel = (next.len().checked_sub(1)).expect("the links end with a sentinel");
         let last = records.len().checked_sub(1).expect("a disk to gather for");
         let mut len = near.len;
         let mut slots = near.buf.as_mut_slice();
@@ -367,7 +412,7 @@ impl Cells {
     /// them lies across a side of the box: then every periodic shift is zero and the indices are
     /// `c`'s plus fixed offsets. `None` for a cell on the edge of the grid.
     #[inline]
-    pub fn interior_block(&self, c: [u32; 2]) -> Option<[usize; 9]> {
+    fn interior_block(&self, c: [u32; 2]) -> Option<[usize; 9]> {
         let (mid, row) = (self.interior_index(c)?, self.m[0]);
         let (below, above) = (mid - row, mid + row);
         Some([
@@ -388,12 +433,7 @@ impl Cells {
     /// grid (see [`interior_block`](Self::interior_block)): then none of them lies across a side
     /// of the box.
     #[inline]
-    pub fn interior_line_beyond(
-        &self,
-        c: [u32; 2],
-        axis: usize,
-        upper: bool,
-    ) -> Option<[usize; 3]> {
+    fn interior_line_beyond(&self, c: [u32; 2], axis: usize, upper: bool) -> Option<[usize; 3]> {
         let mid = self.interior_index(c)?;
         let (along, across) = if axis == 0 {
             (1, self.m[0])

@@ -5,7 +5,7 @@
 //! and put the new local minima back into the queue (5).
 use serde::{Deserialize, Serialize};
 
-use crate::cells::{Candidates, Cells, NONE, Neighbour};
+use crate::cells::{Candidates, Cells, NONE};
 use crate::error::InputError;
 use crate::fel::{Cbt4, Event, EventLists, EventQueue, MAX_DISKS, Target};
 use crate::flight::{Flight, Free};
@@ -602,19 +602,9 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.counters.crossings += 1;
         self.prefetch_ahead();
         // the row (or column) of three cells beyond the new one
-        let (cells, near, not) = (&self.cells, &mut self.near, [i as u32, NONE]);
-        if let Some(line) = cells.interior_line_beyond(new, axis, upper) {
-            // most cells: no shifts, no walls, the same three cells in the same order as below
-            let line = line.iter().map(|&cell| Neighbour::unshifted(cell));
-            cells.gather(near, line, not, &self.particles);
-        } else if let Some(ahead) = cells.line_through(axis, new[axis]).beyond(upper) {
-            let beside = cells.line_through(1 - axis, new[1 - axis]);
-            let line = beside.steps().iter().map(|&b| match axis {
-                0 => cells.neighbour(ahead, b),
-                _ => cells.neighbour(b, ahead),
-            });
-            cells.gather(near, line, not, &self.particles);
-        }
+        let not = [i as u32, NONE];
+        let side = (new, axis, upper);
+        (self.cells).gather_beyond(&mut self.near, side, not, &self.particles);
         self.predict_near(i);
         self.predict_boundary(i);
         self.queue.set(i, self.lists.min_time(i));
@@ -681,18 +671,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     fn predict_all(&mut self, i: usize, skip: Option<usize>) {
         let c = self.particles[i].cell;
         self.near.clear();
-        let (cells, near) = (&self.cells, &mut self.near);
         let not = [i as u32, skip.map_or(NONE, |s| s as u32)];
-        if let Some(block) = cells.interior_block(c) {
-            // most cells: no shifts, no walls, the same nine cells in the same order as below
-            let block = block.iter().map(|&cell| Neighbour::unshifted(cell));
-            cells.gather(near, block, not, &self.particles);
-        } else {
-            let (xs, ys) = (cells.line_through(0, c[0]), cells.line_through(1, c[1]));
-            let block = (ys.steps().iter())
-                .flat_map(|&y| xs.steps().iter().map(move |&x| cells.neighbour(x, y)));
-            cells.gather(near, block, not, &self.particles);
-        }
+        (self.cells).gather_around(&mut self.near, c, not, &self.particles);
         self.predict_near(i);
         self.predict_boundary(i);
     }
