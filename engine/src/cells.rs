@@ -222,7 +222,8 @@ impl Cells {
     }
 
     /// Every disk, cell by cell in index order (row by row): the storage order that keeps
-    /// neighbours in space close in memory (see [`crate::reorder`]).
+    /// neighbours in space close in memory (the simulation renumbers its disks in this order at every
+    /// clock rebase).
     pub fn disks_in_cell_order(&self) -> Vec<u32> {
         let mut order = Vec::with_capacity(self.prev.len());
         for cell in 0..self.head.len() {

@@ -4,12 +4,12 @@
 //! A square box of side L = √(N/n) (n = N/L² the number density of Table 5, n = 4ρ_A/π), thermal
 //! non-slip floor at T_b = 1 and ceiling at T_t, no gravity. Two stages, as in the notes:
 //!
-//! - **[A]** periodic sides: the gas settles into the one-dimensional conduction profile T(z);
-//! - **[B]** the sides become thermal non-slip walls at that T(z) (engine [`Wall::ProfiledNonSlip`],
-//!   interpolated between the rows of [A]), and the gas flows: along the side walls towards the hot
+//! - **(A)** periodic sides: the gas settles into the one-dimensional conduction profile T(z);
+//! - **(B)** the sides become thermal non-slip walls at that T(z) (engine [`Wall::ProfiledNonSlip`],
+//!   interpolated between the rows of (A)), and the gas flows: along the side walls towards the hot
 //!   floor, back up through the middle.
 //!
-//! [B] measures on a mesh whose cells are about a mean free path ℓ wide the velocity v_z of the gas in
+//! (B) measures on a mesh whose cells are about a mean free path ℓ wide the velocity v_z of the gas in
 //! the columns next to the side walls, and the heat flux q and pressure p of the bulk, against
 //! v_z = −q/(8p) (eq 58). Both stages run several independent initial conditions in parallel;
 //! error bars are from blocks. `--table5` runs both systems of Table 5.
@@ -52,10 +52,10 @@ struct Args {
     /// Relaxation of each stage, in units of the thermal relaxation time τ = L²/(π²κ).
     #[arg(long, default_value_t = 10.0)]
     relax: f64,
-    /// Measurement of stage [B] per initial condition, in units of τ ([A] measures a fifth of it).
+    /// Measurement of stage (B) per initial condition, in units of τ ((A) measures a fifth of it).
     #[arg(long, default_value_t = 100.0)]
     measure: f64,
-    /// Collisions measured in [B] per initial condition (overrides --measure).
+    /// Collisions measured in (B) per initial condition (overrides --measure).
     #[arg(long)]
     collisions: Option<u64>,
     /// Independent initial conditions per stage (run in parallel).
@@ -137,8 +137,8 @@ impl System {
     fn collisions_in(&self, time: f64) -> u64 {
         collisions_in(self.n, self.density, self.mean_t(), time)
     }
-    /// Walls of a stage: thermal non-slip floor and ceiling; periodic sides ([A]) or sides at the
-    /// profile `sides` ([B]).
+    /// Walls of a stage: thermal non-slip floor and ceiling; periodic sides ((A)) or sides at the
+    /// profile `sides` ((B)).
     fn scene(&self, sides: Option<&[f64]>) -> Scene {
         let l = self.side();
         let (bottom, top) = (
@@ -179,7 +179,7 @@ struct Plan {
     per_block_b: u64,
 }
 
-/// One initial condition of stage [A] (`sides` = None, periodic sides) or [B] (side walls at the
+/// One initial condition of stage (A) (`sides` = None, periodic sides) or (B) (side walls at the
 /// profile `sides`).
 fn stage_run(system: &System, sides: Option<&[f64]>, plan: Plan, seed: u64) -> MeshRun {
     let clock = Instant::now();
@@ -211,7 +211,7 @@ fn stage_run(system: &System, sides: Option<&[f64]>, plan: Plan, seed: u64) -> M
     )
 }
 
-/// The whole computation: the systems, their plans, and the stages finished so far ([A] then [B]
+/// The whole computation: the systems, their plans, and the stages finished so far ((A) then (B)
 /// for each system in turn). A checkpoint saves it with the current stage's runs.
 #[derive(Serialize, Deserialize)]
 struct Progress {
@@ -246,7 +246,7 @@ impl Progress {
     }
 }
 
-/// T(z) of stage [A], row by row: the profile its side walls carry in [B].
+/// T(z) of stage (A), row by row: the profile its side walls carry in (B).
 fn temperature_profile(a: &Stage, rows: usize) -> Vec<f64> {
     (0..rows)
         .map(|k| over(&a.blocks, |b| b.row(k).temperature).0)
