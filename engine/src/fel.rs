@@ -230,26 +230,32 @@ impl EventLists {
         self.slots[b].counter = best as u32;
     }
 
-    /// Removes and returns the earliest event of disk `i` (a [`Target::Repredict`] at the horizon if
-    /// that comes first).
+    /// The earliest event of disk `i`, left where it is (a [`Target::Repredict`] at the horizon if
+    /// that comes first); `None` if the list is empty and has no horizon. The event loop reads it
+    /// first and removes it with [`remove_earliest`](Self::remove_earliest) only where the list
+    /// lives on: after a collision or a wall the list is cleared, and the removal would be wasted.
     #[inline]
-    pub fn pop_min(&mut self, i: usize) -> Option<Event> {
+    pub fn earliest(&self, i: usize) -> Option<Event> {
         let b = self.base(i);
         let h = self.slots[b];
-        let len = h.code as usize;
-        let first = b + 1 + h.counter as usize;
-        if h.time < f64::INFINITY && (len == 0 || h.time <= self.slots[first].time) {
-            self.slots[b].time = f64::INFINITY;
+        let first = self.slots[b + 1 + h.counter as usize];
+        if h.time < f64::INFINITY && (h.code == 0 || h.time <= first.time) {
             return Some(Event::new(h.time, Target::Repredict));
         }
-        if len == 0 {
-            return None;
+        (h.code > 0).then_some(first)
+    }
+
+    /// Removes the earliest listed event of disk `i` (the one [`earliest`](Self::earliest) returns
+    /// when that is not the horizon, which stays); the last event takes its place.
+    #[inline]
+    pub fn remove_earliest(&mut self, i: usize) {
+        let b = self.base(i);
+        let h = self.slots[b];
+        if h.code > 0 {
+            self.slots[b + 1 + h.counter as usize] = self.slots[b + h.code as usize];
+            self.slots[b].code -= 1;
+            self.rescan(i);
         }
-        let e = self.slots[first];
-        self.slots[first] = self.slots[b + len];
-        self.slots[b].code -= 1;
-        self.rescan(i);
-        Some(e)
     }
 
     /// Empties the list of disk `i` (and forgets its horizon).

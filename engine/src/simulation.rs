@@ -415,9 +415,10 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             }
             let i = leaf;
             self.take_root();
+            // (left in the list: a collision or a wall clears it, the others remove it)
             let event = self
                 .lists
-                .pop_min(i)
+                .earliest(i)
                 .expect("a leaf with a finite time has an event");
             // 2–5 for the kind of event at hand
             return match event.target() {
@@ -425,6 +426,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                     let j = partner as usize;
                     if self.particles[j].counter != counter {
                         self.counters.stale += 1;
+                        self.lists.remove_earliest(i);
                         self.queue.set(i, self.lists.min_time(i));
                         continue;
                     }
@@ -443,6 +445,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                     Outcome::Wall(self.id(i), side)
                 }
                 Target::Cross(side) => {
+                    self.lists.remove_earliest(i);
                     self.cross(i, side, obs);
                     Outcome::Crossing(self.id(i))
                 }

@@ -98,7 +98,8 @@ proptest! {
         loop {
             // the hint the lookahead reads names the event that comes out next (but the horizon)
             let hint = lists.earliest_hint(0);
-            let Some(e) = lists.pop_min(0) else { break };
+            let Some(e) = lists.earliest(0) else { break };
+            lists.remove_earliest(0);
             if e.target() != Target::Repredict {
                 prop_assert_eq!((hint.time, hint.target()), (e.time, e.target()));
             }
