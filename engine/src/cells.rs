@@ -283,13 +283,21 @@ impl Cells {
         records: &[R],
     ) {
         if let Some(block) = self.interior_block(c) {
-            let block = block.iter().map(|&cell| Neighbour::unshifted(cell));
-            self.gather(near, block, not, records);
+            let block = block.map(Neighbour::unshifted);
+            // a loop over an array, which the compiler unrolls (the loop kept cost more than the
+            // walk of a cell without disks)
+            self.gather(near, not, records, |w| {
+                block.iter().for_each(|&nb| w.cell(nb))
+            });
         } else {
             let (xs, ys) = (self.line_through(0, c[0]), self.line_through(1, c[1]));
-            let block = (ys.steps().iter())
-                .flat_map(|&y| xs.steps().iter().map(move |&x| self.neighbour(x, y)));
-            self.gather(near, block, not, records);
+            self.gather(near, not, records, |w| {
+                for &y in ys.steps() {
+                    for &x in xs.steps() {
+                        w.cell(self.neighbour(x, y));
+                    }
+                }
+            });
         }
     }
 
@@ -305,60 +313,57 @@ impl Cells {
         records: &[R],
     ) {
         if let Some(line) = self.interior_line_beyond(c, axis, upper) {
-            let line = line.iter().map(|&cell| Neighbour::unshifted(cell));
-            self.gather(near, line, not, records);
+            let line = line.map(Neighbour::unshifted);
+            self.gather(near, not, records, |w| {
+                line.iter().for_each(|&nb| w.cell(nb))
+            });
         } else if let Some(ahead) = self.line_through(axis, c[axis]).beyond(upper) {
             let beside = self.line_through(1 - axis, c[1 - axis]);
-            let line = beside.steps().iter().map(|&b| match axis {
-                0 => self.neighbour(ahead, b),
-                _ => self.neighbour(b, ahead),
+            self.gather(near, not, records, |w| {
+                for &b in beside.steps() {
+                    w.cell(match axis {
+                        0 => self.neighbour(ahead, b),
+                        _ => self.neighbour(b, ahead),
+                    });
+                }
             });
-            self.gather(near, line, not, records);
         }
     }
 
-    /// The walk of [`gather_around`](Self::gather_around) over the `neighbours` cells.
+    /// Runs `visit` on a [`Walk`] of this grid's lists that writes after the candidates in `near`.
     ///
-    /// Most cells hold no disk or one, at random, so the walk of a cell's list is written with its
-    /// first step unconditional: the first entry (perhaps [`NONE`]) is written and kept or not by a
-    /// select, and the only branch, "is there a second disk?", is almost always "no". The lists,
-    /// the records and the buffer are held as slices and the count in a register for the whole
-    /// neighbourhood: written through the buffer's fields, they were read again at every step.
+    /// The walk never grows the buffer: an entry beyond its end is counted and not written, and
+    /// then the buffer is lengthened and the walk done again (only the first few neighbourhoods of
+    /// a run, until the buffer has the length of the largest).
     #[inline(always)]
     fn gather<R>(
         &self,
         near: &mut Candidates,
-        neighbours: impl IntoIterator<Item = Neighbour>,
         not: [u32; 2],
         records: &[R],
+        visit: impl Fn(&mut Walk<'_, R>),
     ) {
-        // the lists as slices, with the bounds their clamped indices stay within stated as checked
-        // differences, so that the compiler drops the checks (`first` and `after` read them
-        // through the grid's fields, again after every write to the buffer)
-        let (head, next) = (self.head.as_slice(), self.next.as_slice());
-        let sentinel = (next.len().checked_sub(1)).expect("the links end with a sentinel");
-        let last = records.len().checked_sub(1).expect("a disk to gather for");
-        let mut len = near.len;
-        let mut slots = near.buf.as_mut_slice();
-        for nb in neighbours {
-            let mut k = head[nb.cell];
-            loop {
-                // (for an empty cell this prefetches the last disk: a wasted hint, not a branch)
-                crate::memory::prefetch(&records[(k as usize).min(last)]);
-                if len >= slots.len() {
-                    near.buf.push((k, nb.shift));
-                    slots = near.buf.as_mut_slice();
-                } else {
-                    slots[len] = (k, nb.shift);
-                }
-                len += usize::from((k != NONE) & (k != not[0]) & (k != not[1]));
-                k = next[(k as usize).min(sentinel)];
-                if k == NONE {
-                    break;
-                }
+        loop {
+            let mut walk = Walk {
+                // the bounds that the clamped indices stay within, as checked differences, so that
+                // the compiler drops the checks
+                head: &self.head,
+                next: &self.next,
+                sentinel: (self.next.len().checked_sub(1)).expect("the links end with a sentinel"),
+                records,
+                last: records.len().checked_sub(1).expect("a disk to gather for"),
+                not,
+                slots: near.buf.as_mut_slice(),
+                len: near.len,
+            };
+            visit(&mut walk);
+            let len = walk.len;
+            if len <= near.buf.len() {
+                near.len = len;
+                return;
             }
+            near.buf.resize(len, (NONE, Vec2::ZERO));
         }
-        near.len = len;
     }
 
     /// The first disk of `cell`'s list, [`NONE`] if it is empty.
@@ -495,6 +500,46 @@ impl Line {
             (self.end == 3).then_some(self.steps[2])
         } else {
             (self.first == 0).then_some(self.steps[0])
+        }
+    }
+}
+
+/// The walk of cell lists behind [`Cells::gather_around`]: the lists, the records and the
+/// candidate buffer held as slices and the count in a register for a whole neighbourhood (written
+/// through the buffer's fields, they were read again at every step).
+pub(crate) struct Walk<'a, R> {
+    head: &'a [u32],
+    next: &'a [u32],
+    sentinel: usize,
+    records: &'a [R],
+    last: usize,
+    not: [u32; 2],
+    slots: &'a mut [(u32, Vec2)],
+    len: usize,
+}
+
+impl<R> Walk<'_, R> {
+    /// Writes the disks of the cell `nb` as candidates, but those in `not`, and requests each
+    /// one's record from memory.
+    ///
+    /// Most cells hold no disk or one, at random, so the walk of a cell's list is written with its
+    /// first step unconditional: the first entry (perhaps [`NONE`]) is written and kept or not by a
+    /// select, and the only branch, "is there a second disk?", is almost always "no".
+    #[inline(always)]
+    pub(crate) fn cell(&mut self, nb: Neighbour) {
+        let mut k = self.head[nb.cell];
+        loop {
+            // (for an empty cell this prefetches the last disk: a wasted hint, not a branch)
+            crate::memory::prefetch(&self.records[(k as usize).min(self.last)]);
+            if let Some(slot) = self.slots.get_mut(self.len) {
+                *slot = (k, nb.shift);
+            }
+            let [a, b] = self.not;
+            self.len += usize::from((k != NONE) & (k != a) & (k != b));
+            k = self.next[(k as usize).min(self.sentinel)];
+            if k == NONE {
+                break;
+            }
         }
     }
 }
@@ -701,7 +746,12 @@ mod tests {
                 cell,
                 shift: shift(cell),
             });
-            cells.gather(&mut near, nbs, *not, &records);
+            // (the first round starts with no storage: the walk is done again once it has grown)
+            cells.gather(&mut near, *not, &records, |w| {
+                for nb in nbs {
+                    w.cell(nb);
+                }
+            });
             let expected: Vec<(u32, Vec2)> = (block.iter())
                 .flat_map(|&c| walk(&cells, c).into_iter().map(move |k| (k, shift(c))))
                 .filter(|(k, _)| !not.contains(k))
