@@ -283,11 +283,19 @@ impl Cells {
         records: &[R],
     ) {
         if let Some(block) = self.interior_block(c) {
-            let block = block.map(Neighbour::unshifted);
-            // a loop over an array, which the compiler unrolls (the loop kept cost more than the
-            // walk of a cell without disks)
+            // unrolled by hand: the loop over the cells cost more than the walk of a cell without
+            // disks, and whether the compiler unrolls a loop over the array depends on its form
+            let [a, b, c, d, e, f, g, h, k] = block.map(Neighbour::unshifted);
             self.gather(near, not, records, |w| {
-                block.iter().for_each(|&nb| w.cell(nb))
+                w.cell(a);
+                w.cell(b);
+                w.cell(c);
+                w.cell(d);
+                w.cell(e);
+                w.cell(f);
+                w.cell(g);
+                w.cell(h);
+                w.cell(k);
             });
         } else {
             let (xs, ys) = (self.line_through(0, c[0]), self.line_through(1, c[1]));
@@ -313,9 +321,11 @@ impl Cells {
         records: &[R],
     ) {
         if let Some(line) = self.interior_line_beyond(c, axis, upper) {
-            let line = line.map(Neighbour::unshifted);
+            let [a, b, c] = line.map(Neighbour::unshifted);
             self.gather(near, not, records, |w| {
-                line.iter().for_each(|&nb| w.cell(nb))
+                w.cell(a);
+                w.cell(b);
+                w.cell(c);
             });
         } else if let Some(ahead) = self.line_through(axis, c[axis]).beyond(upper) {
             let beside = self.line_through(1 - axis, c[1 - axis]);
