@@ -604,10 +604,12 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.particles[i].cell = new;
         self.counters.crossings += 1;
         self.prefetch_ahead();
-        // the row (or column) of three cells beyond the new one
-        let not = [i as u32, NONE];
+        // the row (or column) of three cells beyond the new one; `i` is not among their disks, as
+        // the row lies at another coordinate along the axis (a periodic axis has three cells or
+        // more), so no disk is left out, and the walk's filter folds to its end-of-list test
         let side = (new, axis, upper);
-        (self.cells).gather_beyond(&mut self.near, side, not, &self.particles);
+        (self.cells).gather_beyond(&mut self.near, side, [NONE, NONE], &self.particles);
+        debug_assert!(self.near.as_slice().iter().all(|&(k, _)| k as usize != i));
         self.predict_near(i);
         self.predict_boundary(i);
         self.queue.set(i, self.lists.min_time(i));
@@ -716,14 +718,25 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
 
     /// Predicts when `i` (at the present) leaves its cell, and whether through a wall: in a cell at a
     /// wall, that side's level is where the disk's rim touches the wall.
+    #[inline]
     fn predict_boundary(&mut self, i: usize) {
+        if self.periodic == [true, true] {
+            self.predict_boundary_in::<false>(i);
+        } else {
+            self.predict_boundary_in::<true>(i);
+        }
+    }
+
+    /// [`predict_boundary`](Self::predict_boundary), compiled once for a box with walls and once
+    /// for a box periodic along both axes (`WALLS` false), where every boundary is a cell side.
+    fn predict_boundary_in<const WALLS: bool>(&mut self, i: usize) {
         let p = self.particles[i];
         let c = p.cell;
         // per axis: time to the exit, whether through the upper side, whether that side is a wall
         let mut exits = [(f64::INFINITY, false, false); 2];
         for (axis, &ca) in c.iter().enumerate() {
             let (mut lo, mut hi) = self.cells.bounds(axis, ca);
-            let walled = !self.periodic[axis];
+            let walled = WALLS && !self.periodic[axis];
             let at_lo = walled && ca == 0;
             let at_hi = walled && ca as usize + 1 == self.cells.m[axis];
             if at_lo {
