@@ -635,12 +635,17 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// so its cell and its likely partner are known. Start loading the heads of the cells around
     /// it and the partner's record, which the next event's first lines wait on otherwise.
     ///
-    /// Only from [`SECOND_STAGE_DISKS`] disks on; below, the test is a branch that never misses.
-    #[inline]
+    /// Only from [`SECOND_STAGE_DISKS`] disks on; below, the test is a branch that never misses
+    /// (inlined, unlike the loads, which the compiler would otherwise call for at every event).
+    #[inline(always)]
     fn prefetch_ahead(&mut self) {
-        if !self.second_stage() {
-            return;
+        if self.second_stage() {
+            self.request_next_neighbourhood();
         }
+    }
+
+    /// The loads of [`prefetch_ahead`](Self::prefetch_ahead).
+    fn request_next_neighbourhood(&mut self) {
         let (u, time) = self.queue.peek();
         if u >= self.particles.len() || time == f64::INFINITY {
             return;
