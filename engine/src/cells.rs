@@ -737,6 +737,46 @@ mod tests {
     }
 
     #[test]
+    fn the_row_beyond_a_crossing_holds_the_disks_ahead_and_never_the_crossing_disk() {
+        // what lets `Simulation::cross` walk that row with no disk to leave out: down to three
+        // cells on a periodic axis, where the row beyond the new cell wraps onto the old one's
+        for (l, periodic) in [
+            ([3.5, 3.5], [true, true]),
+            ([4.5, 3.5], [true, false]),
+            ([3.5, 5.5], [false, true]),
+        ] {
+            // (16 disks, so that the cap of 4N cells leaves cells of side 1)
+            let mut cells = Cells::new(l, periodic, 1.0, 16).expect("a valid grid");
+            assert_eq!(cells.m, l.map(|x| x.floor() as usize));
+            let records = [0u8; 16];
+            let mut near = Candidates::default();
+            for y in 0..cells.m[1] as u32 {
+                for x in 0..cells.m[0] as u32 {
+                    for (axis, upper) in [(0, false), (0, true), (1, false), (1, true)] {
+                        let new = [x, y];
+                        cells.refill(|_| new);
+                        // every disk in the new cell but disk 1, one cell further on, where the
+                        // row beyond lies (none past a wall)
+                        let ahead = cells.across(new, axis, upper).map(|(c, _)| c);
+                        if let Some(c) = ahead {
+                            cells.remove(1, cells.index(new));
+                            cells.insert(1, cells.index(c));
+                        }
+                        near.clear();
+                        cells.gather_beyond(&mut near, (new, axis, upper), [NONE, NONE], &records);
+                        let found: Vec<u32> = near.as_slice().iter().map(|&(k, _)| k).collect();
+                        let expected = if ahead.is_some() { vec![1] } else { vec![] };
+                        assert_eq!(
+                            found, expected,
+                            "{new:?} along {axis}, upper {upper}, {l:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn gathering_keeps_every_disk_of_the_cells_but_the_excluded_and_reuses_its_storage() {
         // 12 disks in a 5 × 5 grid: cells 6 and 7 hold three each, 12 holds two, 8 one, 0 three
         let mut cells = Cells::new([10.0, 10.0], [true, true], 2.0, 12).expect("a valid grid");
