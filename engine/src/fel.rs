@@ -178,56 +178,27 @@ impl EventLists {
         self.push_if(i, e, true)
     }
 
-    /// Adds an event for disk `i` if `keep`, without a branch on `keep` while the list has room (the
-    /// event is written to the first free slot either way, and counted only if kept). Returns `false`
-    /// if the list was full and an event was dropped.
+    /// Adds an event for disk `i` if `keep` (see [`List::push_if`]). Returns `false` if the list
+    /// was full and an event was dropped.
     #[inline]
     pub fn push_if(&mut self, i: usize, e: Event, keep: bool) -> bool {
-        let b = self.base(i);
-        let h = self.slots[b];
-        let len = h.code as usize;
-        if len < self.capacity {
-            let earlier = (len == 0) | (e.time < self.slots[b + 1 + h.counter as usize].time);
-            // field by field: copying `e` whole would reload it from where it was just built,
-            // as one 16-byte load of three smaller stores, which the store buffer cannot forward
-            let slot = &mut self.slots[b + 1 + len];
-            (slot.time, slot.code, slot.counter) = (e.time, e.code, e.counter);
-            let best = std::hint::select_unpredictable(keep & earlier, len as u32, h.counter);
-            self.slots[b] = Event::header(h.time, h.code + keep as u32, best);
-            return true;
-        }
-        !keep || self.push_full(i, e)
+        self.list_mut(i).push_if(e, keep)
     }
 
-    /// [`push`](Self::push) into a full list: the latest event goes, and the horizon remembers it.
-    #[cold]
-    fn push_full(&mut self, i: usize, e: Event) -> bool {
+    /// The list of disk `i`, for a run of pushes: the block's place is found once, not at each
+    /// push (the compiler cannot keep it in registers across the writes to the slots, which for
+    /// all it knows could change the lists' capacity).
+    #[inline]
+    pub fn list_mut(&mut self, i: usize) -> List<'_> {
         let b = self.base(i);
-        let list = &mut self.slots[b + 1..b + 1 + self.capacity];
-        let latest = (0..list.len())
-            .max_by(|&a, &b| list[a].time.total_cmp(&list[b].time))
-            .unwrap_or(0);
-        if e.time >= list[latest].time {
-            self.slots[b].time = self.slots[b].time.min(e.time);
-        } else {
-            let dropped = std::mem::replace(&mut list[latest], e).time;
-            self.slots[b].time = self.slots[b].time.min(dropped);
-            self.rescan(i);
+        List {
+            block: &mut self.slots[b..b + 1 + self.capacity],
         }
-        false
     }
 
     /// Finds the earliest listed event of disk `i` again.
     fn rescan(&mut self, i: usize) {
-        let list = self.list(i);
-        let mut best = 0;
-        for (k, x) in list.iter().enumerate().skip(1) {
-            if x.time < list[best].time {
-                best = k;
-            }
-        }
-        let b = self.base(i);
-        self.slots[b].counter = best as u32;
+        self.list_mut(i).rescan();
     }
 
     /// The earliest event of disk `i`, left where it is (a [`Target::Repredict`] at the horizon if
@@ -313,6 +284,66 @@ impl EventLists {
     /// Bytes of heap memory held.
     pub fn heap_bytes(&self) -> usize {
         self.slots.capacity() * std::mem::size_of::<Event>()
+    }
+}
+
+/// One disk's block of [`EventLists`]: its header, then its slots.
+#[derive(Debug)]
+pub struct List<'a> {
+    block: &'a mut [Event],
+}
+
+impl List<'_> {
+    /// Adds an event if `keep`, without a branch on `keep` while the list has room (the event is
+    /// written to the first free slot either way, and counted only if kept). Returns `false` if the
+    /// list was full and an event was dropped.
+    #[inline]
+    pub fn push_if(&mut self, e: Event, keep: bool) -> bool {
+        let h = self.block[0];
+        let len = h.code as usize;
+        if len + 1 < self.block.len() {
+            let earlier = (len == 0) | (e.time < self.block[1 + h.counter as usize].time);
+            // field by field: copying `e` whole would reload it from where it was just built,
+            // as one 16-byte load of three smaller stores, which the store buffer cannot forward
+            let slot = &mut self.block[1 + len];
+            (slot.time, slot.code, slot.counter) = (e.time, e.code, e.counter);
+            let best = std::hint::select_unpredictable(keep & earlier, len as u32, h.counter);
+            self.block[0] = Event::header(h.time, h.code + keep as u32, best);
+            return true;
+        }
+        !keep || self.push_full(e)
+    }
+
+    /// A push into a full list: the latest event goes, and the horizon remembers it.
+    #[cold]
+    fn push_full(&mut self, e: Event) -> bool {
+        let (header, list) = self
+            .block
+            .split_first_mut()
+            .expect("a block has its header");
+        let latest = (0..list.len())
+            .max_by(|&a, &b| list[a].time.total_cmp(&list[b].time))
+            .unwrap_or(0);
+        if e.time >= list[latest].time {
+            header.time = header.time.min(e.time);
+        } else {
+            let dropped = std::mem::replace(&mut list[latest], e).time;
+            header.time = header.time.min(dropped);
+            self.rescan();
+        }
+        false
+    }
+
+    /// Finds the earliest listed event again.
+    fn rescan(&mut self) {
+        let list = &self.block[1..1 + self.block[0].code as usize];
+        let mut best = 0;
+        for (k, x) in list.iter().enumerate().skip(1) {
+            if x.time < list[best].time {
+                best = k;
+            }
+        }
+        self.block[0].counter = best as u32;
     }
 }
 

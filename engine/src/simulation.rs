@@ -699,7 +699,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let pi = self.particles[i];
         let ns = self.species.len();
         let row = pi.species as usize * ns;
-        let (particles, lists) = (&self.particles, &mut self.lists);
+        let (particles, mut list) = (&self.particles, self.lists.list_mut(i));
         let (now, flight, contact, steps) = (self.now, self.flight, &self.contact, &self.steps);
         let overflows = &mut self.counters.overflows;
         for &(k, shift) in self.near.as_slice() {
@@ -715,7 +715,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 partner: k,
                 counter: pk.counter,
             };
-            if !lists.push_if(i, Event::new(now + dt, target), meets) {
+            if !list.push_if(Event::new(now + dt, target), meets) {
                 *overflows += 1;
             }
         }
