@@ -696,6 +696,16 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// arithmetic apart from the linked lists).
     #[inline]
     fn predict_near(&mut self, i: usize) {
+        if self.steps.is_empty() {
+            self.predict_near_in::<false>(i);
+        } else {
+            self.predict_near_in::<true>(i);
+        }
+    }
+
+    /// [`predict_near`](Self::predict_near), compiled once for scenes with stepped potentials and
+    /// once for plain hard disks (`STEPPED` false), whose loop has no call in it.
+    fn predict_near_in<const STEPPED: bool>(&mut self, i: usize) {
         let pi = self.particles[i];
         let ns = self.species.len();
         let row = pi.species as usize * ns;
@@ -707,7 +717,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
             let (rk, vk) = flight.advance(pk.r, pk.v, now - pk.t);
             let pair = row + pk.species as usize;
             let (r, v) = (pi.r - (rk + shift), pi.v - vk);
-            let (dt, meets) = match steps.get(pair) {
+            let (dt, meets) = match steps.get(pair).filter(|_| STEPPED) {
                 Some(Some(st)) => st.next_time(r, v).map_or((0.0, false), |t| (t, true)),
                 _ => contact_time(r, v, contact[pair]),
             };
