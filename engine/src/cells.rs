@@ -271,7 +271,8 @@ impl Cells {
 
     /// Writes the disks of the nine cells around cell `c` (itself included) after the candidates
     /// in `near`, each with its periodic shift, leaving out the disks in `not` ([`NONE`] for
-    /// none), and requests each one's record in `records` from memory as it goes. Interior cells
+    /// none: the first a disk of `c`, the disk gathered for, the second a disk anywhere), and
+    /// requests each one's record in `records` from memory as it goes. Interior cells
     /// take their nine cells as fixed offsets ([`interior_block`](Self::interior_block)), the
     /// others the lines of [`line_through`](Self::line_through): the same cells in the same order.
     #[inline(always)]
@@ -282,21 +283,29 @@ impl Cells {
         not: [u32; 2],
         records: &[R],
     ) {
+        debug_assert!(
+            not[0] == NONE || {
+                let mut own = false;
+                self.for_each_in(self.index(c), |k| own |= k as u32 == not[0]);
+                own
+            }
+        );
         if let Some(block) = self.interior_block(c) {
             // unrolled by hand: the loop's own counter and exit test cost about 11 instructions a
             // cell (the walk of an empty one about 27), and whether the compiler unrolls a loop
-            // over the array depends on how the loop is written
+            // over the array depends on how the loop is written; the disk gathered for, `not[0]`,
+            // can only be in the fifth, its own cell
             let [a, b, c, d, e, f, g, h, k] = block.map(Neighbour::unshifted);
             self.gather(near, not, records, |w| {
-                w.cell(a);
-                w.cell(b);
-                w.cell(c);
-                w.cell(d);
+                w.cell_beside(a);
+                w.cell_beside(b);
+                w.cell_beside(c);
+                w.cell_beside(d);
                 w.cell(e);
-                w.cell(f);
-                w.cell(g);
-                w.cell(h);
-                w.cell(k);
+                w.cell_beside(f);
+                w.cell_beside(g);
+                w.cell_beside(h);
+                w.cell_beside(k);
             });
         } else {
             let (xs, ys) = (self.line_through(0, c[0]), self.line_through(1, c[1]));
@@ -538,6 +547,19 @@ impl<R> Walk<'_, R> {
     /// select, and the only branch, "is there a second disk?", is almost always "no".
     #[inline(always)]
     pub(crate) fn cell(&mut self, nb: Neighbour) {
+        self.walk(nb, self.not);
+    }
+
+    /// As [`cell`](Self::cell), for a cell that cannot hold the first disk of `not`: the disk
+    /// gathered for, whose own cell is another. Only the second is left out, which saves the
+    /// walk one comparison per entry.
+    #[inline(always)]
+    pub(crate) fn cell_beside(&mut self, nb: Neighbour) {
+        self.walk(nb, [NONE, self.not[1]]);
+    }
+
+    #[inline(always)]
+    fn walk(&mut self, nb: Neighbour, not: [u32; 2]) {
         let mut k = self.head[nb.cell];
         loop {
             // (for an empty cell this prefetches the last disk: a wasted hint, not a branch)
@@ -545,7 +567,7 @@ impl<R> Walk<'_, R> {
             if let Some(slot) = self.slots.get_mut(self.len) {
                 *slot = (k, nb.shift);
             }
-            let [a, b] = self.not;
+            let [a, b] = not;
             self.len += usize::from((k != NONE) & (k != a) & (k != b));
             k = self.next[(k as usize).min(self.sentinel)];
             if k == NONE {
