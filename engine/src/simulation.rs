@@ -699,12 +699,19 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         if self.steps.is_empty() {
             self.predict_near_in::<false>(i);
         } else {
-            self.predict_near_in::<true>(i);
+            self.predict_near_stepped(i);
         }
+    }
+
+    /// [`predict_near`](Self::predict_near) in a scene with stepped potentials, out of line.
+    #[inline(never)]
+    fn predict_near_stepped(&mut self, i: usize) {
+        self.predict_near_in::<true>(i);
     }
 
     /// [`predict_near`](Self::predict_near), compiled once for scenes with stepped potentials and
     /// once for plain hard disks (`STEPPED` false), whose loop has no call in it.
+    #[inline(always)]
     fn predict_near_in<const STEPPED: bool>(&mut self, i: usize) {
         let pi = self.particles[i];
         let ns = self.species.len();
