@@ -745,12 +745,19 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         if self.periodic == [true, true] {
             self.predict_boundary_in::<false>(i);
         } else {
-            self.predict_boundary_in::<true>(i);
+            self.predict_boundary_walled(i);
         }
+    }
+
+    /// [`predict_boundary`](Self::predict_boundary) in a box with walls, out of line.
+    #[inline(never)]
+    fn predict_boundary_walled(&mut self, i: usize) {
+        self.predict_boundary_in::<true>(i);
     }
 
     /// [`predict_boundary`](Self::predict_boundary), compiled once for a box with walls and once
     /// for a box periodic along both axes (`WALLS` false), where every boundary is a cell side.
+    #[inline(always)]
     fn predict_boundary_in<const WALLS: bool>(&mut self, i: usize) {
         let p = self.particles[i];
         let c = p.cell;
