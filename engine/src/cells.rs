@@ -197,28 +197,39 @@ impl Cells {
 
     /// Puts disk `i` at the head of the list of `cell`.
     #[inline]
+    ///
+    /// Whether the cell was empty is a coin toss in a dilute gas, so the link that depends on it
+    /// is written without a branch: the old head's `prev` if there was one, else `i`'s own again.
     pub fn insert(&mut self, i: usize, cell: usize) {
         let h = self.head[cell];
         self.next[i] = h;
         self.prev[i] = NONE;
-        if h != NONE {
-            self.prev[h as usize] = i as u32;
-        }
+        let had = h != NONE;
+        let (at, value) = if had {
+            (h as usize, i as u32)
+        } else {
+            (i, NONE)
+        };
+        self.prev[at] = value;
         self.head[cell] = i as u32;
     }
 
     /// Takes disk `i` out of the list of `cell`.
+    ///
+    /// As in [`insert`](Self::insert), without a branch on whether `i` ends its list: with no
+    /// disk after it, its `prev` is written to itself, unchanged. (Whether it heads its list
+    /// picks where its successor is written; the compiler keeps that a branch.)
     #[inline]
     pub fn remove(&mut self, i: usize, cell: usize) {
         let (p, n) = (self.prev[i], self.next[i]);
-        if p == NONE {
-            self.head[cell] = n;
+        let link = if p == NONE {
+            &mut self.head[cell]
         } else {
-            self.next[p as usize] = n;
-        }
-        if n != NONE {
-            self.prev[n as usize] = p;
-        }
+            &mut self.next[p as usize]
+        };
+        *link = n;
+        let at = if n != NONE { n as usize } else { i };
+        self.prev[at] = p;
     }
 
     /// Every disk, cell by cell in index order (row by row): the storage order that keeps
@@ -629,6 +640,43 @@ mod tests {
         assert_eq!(walk(&cells, 7), [3, 4, 0]);
         assert_eq!(cells.first(0), NONE);
         assert_eq!(cells.after(NONE), NONE);
+    }
+
+    proptest::proptest! {
+        /// Moves between cells, from any place in a list (head, middle, end, alone), leave every
+        /// cell's list holding exactly the disks put there, walked both ways.
+        #[test]
+        fn moves_keep_every_list_exactly_its_disks(
+            moves in proptest::collection::vec((0usize..12, 0usize..9), 1..200)
+        ) {
+            let mut cells = Cells::new([3.5, 3.5], [true, true], 1.0, 12).expect("a valid grid");
+            let mut home = vec![0usize; 12];
+            for k in 0..12 {
+                cells.insert(k, 0);
+            }
+            for (k, to) in moves {
+                cells.remove(k, home[k]);
+                cells.insert(k, to);
+                home[k] = to;
+                for cell in 0..cells.len() {
+                    let mut listed = walk(&cells, cell);
+                    // backwards from the end along `prev`, which must mirror `next`
+                    let mut back = Vec::new();
+                    let mut k = listed.last().copied().unwrap_or(NONE);
+                    while k != NONE {
+                        back.push(k);
+                        k = cells.prev[k as usize];
+                    }
+                    back.reverse();
+                    proptest::prop_assert_eq!(&back, &listed, "cell {}", cell);
+                    listed.sort_unstable();
+                    let mut expected: Vec<u32> =
+                        (0..12).filter(|&d| home[d] == cell).map(|d| d as u32).collect();
+                    expected.sort_unstable();
+                    proptest::prop_assert_eq!(listed, expected, "cell {}", cell);
+                }
+            }
+        }
     }
 
     /// The default side for N = 10⁴ unit disks at area density `rho_a` in a periodic square box.
