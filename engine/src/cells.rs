@@ -650,7 +650,7 @@ mod tests {
             moves in proptest::collection::vec((0usize..12, 0usize..9), 1..200)
         ) {
             let mut cells = Cells::new([3.5, 3.5], [true, true], 1.0, 12).expect("a valid grid");
-            let mut home = vec![0usize; 12];
+            let mut home = [0usize; 12];
             for k in 0..12 {
                 cells.insert(k, 0);
             }
