@@ -175,14 +175,7 @@ impl EventLists {
     /// Adds an event for disk `i`; returns `false` if the list was full and an event was dropped.
     #[inline]
     pub fn push(&mut self, i: usize, e: Event) -> bool {
-        self.push_if(i, e, true)
-    }
-
-    /// Adds an event for disk `i` if `keep` (see [`List::push_if`]). Returns `false` if the list
-    /// was full and an event was dropped.
-    #[inline]
-    pub fn push_if(&mut self, i: usize, e: Event, keep: bool) -> bool {
-        self.list_mut(i).push_if(e, keep)
+        self.list_mut(i).push_if(e, true)
     }
 
     /// The list of disk `i`, for a run of pushes: the block's place is found once, not at each
@@ -196,7 +189,9 @@ impl EventLists {
         }
     }
 
-    /// Finds the earliest listed event of disk `i` again.
+    /// Finds the earliest listed event of disk `i` again (out of line: inlined into the event
+    /// loop's removals, it cost 28 instructions per collision more than the call at ρ_A = 0.3).
+    #[inline(never)]
     fn rescan(&mut self, i: usize) {
         self.list_mut(i).rescan();
     }
