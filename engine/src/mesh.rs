@@ -36,11 +36,12 @@ use crate::simulation::Simulation;
 use crate::stats::mean_stderr;
 use crate::vec2::{Tensor2, Vec2};
 use crate::walls::Side;
-use std::ops::{Add, AddAssign, Range};
+use derive_more::{Add, AddAssign};
+use std::ops::Range;
 
 /// Time integrals over one mesh cell of sums over the particles in it (per unit time and area once
 /// divided by the block's duration and the cell's area).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Add)]
 pub struct CellSums {
     /// ∫ N dt: particle-time.
     pub time: f64,
@@ -60,25 +61,9 @@ pub struct CellSums {
     pub potential_flux: Vec2,
 }
 
-impl Add for CellSums {
-    type Output = CellSums;
-    fn add(self, o: CellSums) -> CellSums {
-        CellSums {
-            time: self.time + o.time,
-            area: self.area + o.area,
-            mass: self.mass + o.mass,
-            momentum: self.momentum + o.momentum,
-            stress: self.stress + o.stress,
-            energy_flux: self.energy_flux + o.energy_flux,
-            potential: self.potential + o.potential,
-            potential_flux: self.potential_flux + o.potential_flux,
-        }
-    }
-}
-
 /// What went across one mesh face in the positive direction (+x for a vertical face, +y for a
 /// horizontal one) during a block; what went the other way counts negative.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Add)]
 pub struct FaceSums {
     /// Net number of crossings.
     pub crossings: f64,
@@ -94,21 +79,6 @@ pub struct FaceSums {
     pub coll_momentum: Vec2,
     /// Energy handed across in collisions.
     pub coll_energy: f64,
-}
-
-impl Add for FaceSums {
-    type Output = FaceSums;
-    fn add(self, o: FaceSums) -> FaceSums {
-        FaceSums {
-            crossings: self.crossings + o.crossings,
-            mass: self.mass + o.mass,
-            momentum: self.momentum + o.momentum,
-            energy: self.energy + o.energy,
-            potential: self.potential + o.potential,
-            coll_momentum: self.coll_momentum + o.coll_momentum,
-            coll_energy: self.coll_energy + o.coll_energy,
-        }
-    }
 }
 
 impl FaceSums {
@@ -137,7 +107,7 @@ impl FaceSums {
 }
 
 /// What one segment of a box wall exchanged with the disks during a block (given to the disks).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Add, AddAssign)]
 pub struct WallSums {
     /// Number of hits.
     pub hits: f64,
@@ -145,23 +115,6 @@ pub struct WallSums {
     pub momentum: Vec2,
     /// Kinetic energy given to the disks.
     pub energy: f64,
-}
-
-impl Add for WallSums {
-    type Output = WallSums;
-    fn add(self, o: WallSums) -> WallSums {
-        WallSums {
-            hits: self.hits + o.hits,
-            momentum: self.momentum + o.momentum,
-            energy: self.energy + o.energy,
-        }
-    }
-}
-
-impl AddAssign for WallSums {
-    fn add_assign(&mut self, o: WallSums) {
-        *self = *self + o;
-    }
 }
 
 /// The local hydrodynamic fields of a cell or a region of cells, averaged over a block (notes §2.3,

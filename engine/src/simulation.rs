@@ -3,6 +3,7 @@
 //! [`Simulation::step`] is the whole algorithm: take the root of the queue (1), drop it if stale, bring
 //! the disks involved to the present (2), apply the rule of the event (3), predict their new events (4)
 //! and put the new local minima back into the queue (5).
+use derive_more::Add;
 use serde::{Deserialize, Serialize};
 
 use crate::cells::{Candidates, Cells, NONE};
@@ -88,7 +89,7 @@ pub enum Outcome {
 }
 
 /// How many events of each kind have been executed, and how many were found stale.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, Add)]
 pub struct Counters {
     /// Disk–disk collisions.
     pub collisions: u64,
@@ -107,21 +108,6 @@ pub struct Counters {
     /// round-off had let them overlap, and the engine collided them at once (an approaching
     /// overlapped pair has event time 0), so the overlap did not deepen. Zero in a healthy run.
     pub overlapped: u64,
-}
-
-impl std::ops::Add for Counters {
-    type Output = Counters;
-    fn add(self, o: Counters) -> Counters {
-        Counters {
-            collisions: self.collisions + o.collisions,
-            wall_hits: self.wall_hits + o.wall_hits,
-            crossings: self.crossings + o.crossings,
-            timers: self.timers + o.timers,
-            stale: self.stale + o.stale,
-            overflows: self.overflows + o.overflows,
-            overlapped: self.overlapped + o.overlapped,
-        }
-    }
 }
 
 impl std::ops::Sub for Counters {

@@ -1,10 +1,25 @@
 //! Two-dimensional vectors: positions, velocities and impulses of disks.
 
+use derive_more::{Add, AddAssign, Neg, Sub, SubAssign};
 use serde::{Deserialize, Serialize};
-use std::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
+use std::ops::Mul;
 
 /// A vector in the plane of the box; `x` is horizontal, `y` vertical (gravity points to −y).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// Sums, differences and negation act on each component.
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    Default,
+    PartialEq,
+    Serialize,
+    Deserialize,
+    Add,
+    Sub,
+    Neg,
+    AddAssign,
+    SubAssign,
+)]
 pub struct Vec2 {
     /// Horizontal component.
     pub x: f64,
@@ -52,30 +67,6 @@ impl Vec2 {
     }
 }
 
-impl Add for Vec2 {
-    type Output = Vec2;
-    #[inline]
-    fn add(self, o: Vec2) -> Vec2 {
-        Vec2::new(self.x + o.x, self.y + o.y)
-    }
-}
-
-impl Sub for Vec2 {
-    type Output = Vec2;
-    #[inline]
-    fn sub(self, o: Vec2) -> Vec2 {
-        Vec2::new(self.x - o.x, self.y - o.y)
-    }
-}
-
-impl Neg for Vec2 {
-    type Output = Vec2;
-    #[inline]
-    fn neg(self) -> Vec2 {
-        Vec2::new(-self.x, -self.y)
-    }
-}
-
 impl Mul<Vec2> for f64 {
     type Output = Vec2;
     #[inline]
@@ -84,24 +75,9 @@ impl Mul<Vec2> for f64 {
     }
 }
 
-impl AddAssign for Vec2 {
-    #[inline]
-    fn add_assign(&mut self, o: Vec2) {
-        self.x += o.x;
-        self.y += o.y;
-    }
-}
-
-impl SubAssign for Vec2 {
-    #[inline]
-    fn sub_assign(&mut self, o: Vec2) {
-        self.x -= o.x;
-        self.y -= o.y;
-    }
-}
-
 /// A 2 × 2 tensor, such as a pressure tensor: `xy` is the flux in direction x of y-momentum.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// Sums and differences act on each component.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Add, Sub, AddAssign)]
 pub struct Tensor2 {
     /// Row x, column x.
     pub xx: f64,
@@ -136,25 +112,6 @@ impl Tensor2 {
     }
 }
 
-impl Add for Tensor2 {
-    type Output = Tensor2;
-    fn add(self, o: Tensor2) -> Tensor2 {
-        Tensor2 {
-            xx: self.xx + o.xx,
-            xy: self.xy + o.xy,
-            yx: self.yx + o.yx,
-            yy: self.yy + o.yy,
-        }
-    }
-}
-
-impl Sub for Tensor2 {
-    type Output = Tensor2;
-    fn sub(self, o: Tensor2) -> Tensor2 {
-        self + (-1.0) * o
-    }
-}
-
 impl Mul<Tensor2> for f64 {
     type Output = Tensor2;
     fn mul(self, t: Tensor2) -> Tensor2 {
@@ -164,11 +121,5 @@ impl Mul<Tensor2> for f64 {
             yx: self * t.yx,
             yy: self * t.yy,
         }
-    }
-}
-
-impl AddAssign for Tensor2 {
-    fn add_assign(&mut self, o: Tensor2) {
-        *self = *self + o;
     }
 }
