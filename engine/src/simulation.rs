@@ -3,7 +3,7 @@
 //! [`Simulation::step`] is the whole algorithm: take the root of the queue (1), drop it if stale, bring
 //! the disks involved to the present (2), apply the rule of the event (3), predict their new events (4)
 //! and put the new local minima back into the queue (5).
-use derive_more::Add;
+use derive_more::{Add, Sub};
 use serde::{Deserialize, Serialize};
 
 use crate::cells::{Candidates, Cells, NONE};
@@ -88,8 +88,9 @@ pub enum Outcome {
     Quiescent,
 }
 
-/// How many events of each kind have been executed, and how many were found stale.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, Add)]
+/// How many events of each kind have been executed, and how many were found stale. The
+/// difference of two readings counts the events between them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, Add, Sub)]
 pub struct Counters {
     /// Disk–disk collisions.
     pub collisions: u64,
@@ -108,22 +109,6 @@ pub struct Counters {
     /// round-off had let them overlap, and the engine collided them at once (an approaching
     /// overlapped pair has event time 0), so the overlap did not deepen. Zero in a healthy run.
     pub overlapped: u64,
-}
-
-impl std::ops::Sub for Counters {
-    type Output = Counters;
-    /// The events between two readings of the counters.
-    fn sub(self, o: Counters) -> Counters {
-        Counters {
-            collisions: self.collisions - o.collisions,
-            wall_hits: self.wall_hits - o.wall_hits,
-            crossings: self.crossings - o.crossings,
-            timers: self.timers - o.timers,
-            stale: self.stale - o.stale,
-            overflows: self.overflows - o.overflows,
-            overlapped: self.overlapped - o.overlapped,
-        }
-    }
 }
 
 /// Momentum and energy that one wall gave the gas, summed over its hits.
