@@ -196,16 +196,15 @@ impl Cells {
     }
 
     /// Puts disk `i` at the head of the list of `cell`.
-    #[inline]
     ///
     /// Whether the cell was empty is a coin toss in a dilute gas, so the link that depends on it
     /// is written without a branch: the old head's `prev` if there was one, else `i`'s own again.
+    #[inline]
     pub fn insert(&mut self, i: usize, cell: usize) {
         let h = self.head[cell];
         self.next[i] = h;
         self.prev[i] = NONE;
-        let had = h != NONE;
-        let (at, value) = if had {
+        let (at, value) = if h != NONE {
             (h as usize, i as u32)
         } else {
             (i, NONE)
