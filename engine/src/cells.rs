@@ -10,8 +10,20 @@ use serde::{Deserialize, Serialize};
 use crate::error::InputError;
 use crate::vec2::Vec2;
 
-/// The end of a cell's list (and the head of an empty cell).
+/// The end of a cell's list.
 pub const NONE: u32 = u32::MAX;
+
+/// Where a cell's head holds the length of its list: the top bits, above the first disk's index.
+const COUNT_SHIFT: u32 = 28;
+/// The bits of a head that hold the first disk.
+const FIRST: u32 = (1 << COUNT_SHIFT) - 1;
+/// The largest length a head records; a list that reaches it keeps it until it empties, and is
+/// then walked to its end along the links.
+const MANY: u32 = u32::MAX >> COUNT_SHIFT;
+/// The head of an empty cell: no disk, length 0.
+const EMPTY: u32 = 0;
+/// The most disks a grid can hold: their indices fit below the length in a head.
+pub const MAX_DISKS: usize = FIRST as usize;
 
 /// The grid of cells and the lists of disks in each.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -23,6 +35,10 @@ pub struct Cells {
     /// Box lengths.
     pub l: [f64; 2],
     periodic: [bool; 2],
+    /// For each cell, the first disk of its list and the list's length (up to [`MANY`]) in the
+    /// top bits: a walk then knows, from the head alone, whether the first disk is the last, and
+    /// reads no link for the cells of one disk (most cells that hold one), which at large N is a
+    /// load from memory.
     head: Vec<u32>,
     /// The disk after each disk in its cell's list, plus one entry for [`NONE`] (itself [`NONE`]),
     /// so that the list can be walked a step past its end without a branch.
@@ -127,6 +143,9 @@ impl Cells {
     /// Along a periodic axis at least three cells are needed (so that the neighbourhood of a cell holds
     /// each other cell at most once); that requires L ≥ 3 × range.
     pub fn new(l: [f64; 2], periodic: [bool; 2], range: f64, n: usize) -> Result<Self, InputError> {
+        if n > MAX_DISKS {
+            return Err(InputError::range("n", n, format!("n ≤ {MAX_DISKS}")));
+        }
         let mut m = [1usize; 2];
         for a in 0..2 {
             // Cells at least `range` wide; the tiny margin keeps D ≥ range after rounding.
@@ -155,7 +174,7 @@ impl Cells {
             d,
             l,
             periodic,
-            head: crate::memory::filled(m[0] * m[1], NONE),
+            head: crate::memory::filled(m[0] * m[1], EMPTY),
             next: crate::memory::filled(n + 1, NONE),
             prev: crate::memory::filled(n, NONE),
         })
@@ -201,7 +220,7 @@ impl Cells {
     /// is written without a branch: the old head's `prev` if there was one, else `i`'s own again.
     #[inline]
     pub fn insert(&mut self, i: usize, cell: usize) {
-        let h = self.head[cell];
+        let (h, count) = Self::unpack(self.head[cell]);
         self.next[i] = h;
         self.prev[i] = NONE;
         let (at, value) = if h != NONE {
@@ -210,7 +229,7 @@ impl Cells {
             (i, NONE)
         };
         self.prev[at] = value;
-        self.head[cell] = i as u32;
+        self.head[cell] = i as u32 | ((count + 1).min(MANY) << COUNT_SHIFT);
     }
 
     /// Takes disk `i` out of the list of `cell`.
@@ -221,14 +240,29 @@ impl Cells {
     #[inline]
     pub fn remove(&mut self, i: usize, cell: usize) {
         let (p, n) = (self.prev[i], self.next[i]);
-        let link = if p == NONE {
-            &mut self.head[cell]
+        let (h, count) = Self::unpack(self.head[cell]);
+        let first = if p == NONE {
+            n
         } else {
-            &mut self.next[p as usize]
+            self.next[p as usize] = n;
+            h
         };
-        *link = n;
+        // a list at MANY may hold fewer: it stays there until it empties
+        let count = if count == MANY { MANY } else { count - 1 };
+        self.head[cell] = if first == NONE {
+            EMPTY
+        } else {
+            first | (count << COUNT_SHIFT)
+        };
         let at = if n != NONE { n as usize } else { i };
         self.prev[at] = p;
+    }
+
+    /// A head's first disk ([`NONE`] for an empty cell) and the length it records.
+    #[inline]
+    fn unpack(head: u32) -> (u32, u32) {
+        let count = head >> COUNT_SHIFT;
+        (if count == 0 { NONE } else { head & FIRST }, count)
     }
 
     /// Every disk, cell by cell in index order (row by row): the storage order that keeps
@@ -245,7 +279,7 @@ impl Cells {
     /// Empties every cell and puts disk k in the cell at column and row `coords(k)` for every k, so
     /// that each list runs in increasing k.
     pub fn refill(&mut self, coords: impl Fn(usize) -> [u32; 2]) {
-        self.head.fill(NONE);
+        self.head.fill(EMPTY);
         for k in (0..self.prev.len()).rev() {
             self.insert(k, self.index(coords(k)));
         }
@@ -272,7 +306,7 @@ impl Cells {
     /// Calls `f` for every disk in `cell`.
     #[inline]
     pub fn for_each_in(&self, cell: usize, mut f: impl FnMut(usize)) {
-        let mut k = self.head[cell];
+        let mut k = self.first(cell);
         while k != NONE {
             f(k as usize);
             k = self.next[k as usize];
@@ -399,7 +433,7 @@ impl Cells {
     /// The first disk of `cell`'s list, [`NONE`] if it is empty.
     #[inline]
     pub fn first(&self, cell: usize) -> u32 {
-        self.head[cell]
+        Self::unpack(self.head[cell]).0
     }
 
     /// The disk after `k` in its cell's list, [`NONE`] at the end and after [`NONE`] itself.
@@ -570,20 +604,32 @@ impl<R> Walk<'_, R> {
 
     #[inline(always)]
     fn walk(&mut self, nb: Neighbour, not: [u32; 2]) {
-        let mut k = self.head[nb.cell];
+        let h = self.head[nb.cell];
+        let (mut k, count) = (h & FIRST, h >> COUNT_SHIFT);
+        let [a, b] = not;
+        // the first disk without a branch on whether there is one (for an empty cell, the hint
+        // and the slot are written for a disk that is not counted)
+        self.offer(k, nb.shift, (count != 0) & (k != a) & (k != b));
+        if count < 2 {
+            return;
+        }
         loop {
-            // (for an empty cell this prefetches the last disk: a wasted hint, not a branch)
-            crate::memory::prefetch(&self.records[(k as usize).min(self.last)]);
-            if let Some(slot) = self.slots.get_mut(self.len) {
-                *slot = (k, nb.shift);
-            }
-            let [a, b] = not;
-            self.len += usize::from((k != NONE) & (k != a) & (k != b));
             k = self.next[(k as usize).min(self.sentinel)];
             if k == NONE {
                 break;
             }
+            self.offer(k, nb.shift, (k != a) & (k != b));
         }
+    }
+
+    /// Requests disk `k`'s record and writes it in the next free slot, which it takes if `keep`.
+    #[inline(always)]
+    fn offer(&mut self, k: u32, shift: Vec2, keep: bool) {
+        crate::memory::prefetch(&self.records[(k as usize).min(self.last)]);
+        if let Some(slot) = self.slots.get_mut(self.len) {
+            *slot = (k, shift);
+        }
+        self.len += usize::from(keep);
     }
 }
 
@@ -639,20 +685,27 @@ mod tests {
         assert_eq!(walk(&cells, 7), [3, 4, 0]);
         assert_eq!(cells.first(0), NONE);
         assert_eq!(cells.after(NONE), NONE);
+        // a grid for more disks than a head can name is refused, before anything is allocated
+        let refused = Cells::new([10.0, 10.0], [true, true], 1.0, MAX_DISKS + 1);
+        assert!(refused.is_err_and(|e| e.to_string().contains("n ≤ 268435455")));
     }
 
     proptest::proptest! {
         /// Moves between cells, from any place in a list (head, middle, end, alone), leave every
-        /// cell's list holding exactly the disks put there, walked both ways.
+        /// cell's list holding exactly the disks put there, walked both ways along the links and
+        /// by the gathering walk, which trusts the length in the head. The 20 disks start in one
+        /// cell, past the longest length a head records.
         #[test]
         fn moves_keep_every_list_exactly_its_disks(
-            moves in proptest::collection::vec((0usize..12, 0usize..9), 1..200)
+            moves in proptest::collection::vec((0usize..20, 0usize..9), 1..300)
         ) {
-            let mut cells = Cells::new([3.5, 3.5], [true, true], 1.0, 12).expect("a valid grid");
-            let mut home = [0usize; 12];
-            for k in 0..12 {
+            let mut cells = Cells::new([3.5, 3.5], [true, true], 1.0, 20).expect("a valid grid");
+            let mut home = [0usize; 20];
+            for k in 0..20 {
                 cells.insert(k, 0);
             }
+            let records = [0u8; 20];
+            let mut near = Candidates::default();
             for (k, to) in moves {
                 cells.remove(k, home[k]);
                 cells.insert(k, to);
@@ -668,9 +721,15 @@ mod tests {
                     }
                     back.reverse();
                     proptest::prop_assert_eq!(&back, &listed, "cell {}", cell);
+                    near.clear();
+                    cells.gather(&mut near, [NONE, NONE], &records, |w| {
+                        w.cell(Neighbour::unshifted(cell));
+                    });
+                    let gathered: Vec<u32> = near.as_slice().iter().map(|&(k, _)| k).collect();
+                    proptest::prop_assert_eq!(&gathered, &listed, "cell {}", cell);
                     listed.sort_unstable();
                     let mut expected: Vec<u32> =
-                        (0..12).filter(|&d| home[d] == cell).map(|d| d as u32).collect();
+                        (0..20).filter(|&d| home[d] == cell).map(|d| d as u32).collect();
                     expected.sort_unstable();
                     proptest::prop_assert_eq!(listed, expected, "cell {}", cell);
                 }
