@@ -261,8 +261,15 @@ impl Cells {
     /// A head's first disk ([`NONE`] for an empty cell) and the length it records.
     #[inline]
     fn unpack(head: u32) -> (u32, u32) {
-        let count = head >> COUNT_SHIFT;
-        (if count == 0 { NONE } else { head & FIRST }, count)
+        let (first, count) = Self::split(head);
+        (if count == 0 { NONE } else { first }, count)
+    }
+
+    /// A head's two fields as stored: the first disk's bits (meaningless when the length is 0)
+    /// and the length.
+    #[inline(always)]
+    fn split(head: u32) -> (u32, u32) {
+        (head & FIRST, head >> COUNT_SHIFT)
     }
 
     /// Every disk, cell by cell in index order (row by row): the storage order that keeps
@@ -604,8 +611,7 @@ impl<R> Walk<'_, R> {
 
     #[inline(always)]
     fn walk(&mut self, nb: Neighbour, not: [u32; 2]) {
-        let h = self.head[nb.cell];
-        let (mut k, count) = (h & FIRST, h >> COUNT_SHIFT);
+        let (mut k, count) = Cells::split(self.head[nb.cell]);
         let [a, b] = not;
         // the first disk without a branch on whether there is one (for an empty cell, the hint
         // and the slot are written for a disk that is not counted)

@@ -184,14 +184,9 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         if n == 0 {
             return Err(InputError::range("n", 0, "n ≥ 1"));
         }
-        // the packed events name disks and timers below fel's bound, the cells' heads disks below theirs
-        let max = MAX_DISKS.min(crate::cells::MAX_DISKS + scene.timers);
-        if n + scene.timers >= max {
-            return Err(InputError::range(
-                "n",
-                n,
-                format!("n < {}", max - scene.timers),
-            ));
+        // (the cells' heads bound the disks more tightly: `Cells::new` refuses more, below)
+        if n + scene.timers >= MAX_DISKS {
+            return Err(InputError::range("n", n, format!("n < {MAX_DISKS}")));
         }
         for (name, l) in [("box width", scene.lx), ("box height", scene.ly)] {
             if !(l > 0.0 && l.is_finite()) {
