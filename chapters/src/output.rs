@@ -24,6 +24,19 @@ pub struct Headline {
     pub source: String,
 }
 
+impl Headline {
+    /// A measured value with its standard error, `(value, stderr)` as the block averages give
+    /// them, against `reference` (from `source`) where there is one.
+    pub fn measured((value, stderr): (f64, f64), reference: Option<f64>, source: &str) -> Self {
+        Headline {
+            value,
+            stderr: Some(stderr),
+            reference,
+            source: source.into(),
+        }
+    }
+}
+
 /// The summary of one run, filled in as the run goes and written once at the end.
 #[derive(Default)]
 pub struct Summary {

@@ -734,23 +734,6 @@ fn sweep_states(sweep: Sweep, base: State, values: &[f64]) -> Result<Vec<State>,
         .collect()
 }
 
-fn pair(x: (f64, f64)) -> Headline {
-    Headline {
-        value: x.0,
-        stderr: Some(x.1),
-        reference: None,
-        source: String::new(),
-    }
-}
-
-fn headline(x: (f64, f64), reference: Option<f64>, source: &str) -> Headline {
-    Headline {
-        reference,
-        source: source.into(),
-        ..pair(x)
-    }
-}
-
 fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let dir = &args.out;
     let grid = o.blocks[0].grid;
@@ -933,7 +916,7 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
     let s = &mut summary;
     s.result(
         "k_ratio",
-        headline(
+        Headline::measured(
             o.k_ratio(),
             Some(1.044),
             "k_sim/k_theo: eq 87 with ΔT* over eq 88 with Enskog's eq 67 on the rows; notes §4.4 (N = 1521, ρ̄_A = 0.2, Fr* ≈ 1.56, C_t* ≥ 0.5: 1.044 ± 0.004); block errors",
@@ -941,7 +924,7 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
     );
     s.result(
         "k_ratio_bulk",
-        headline(
+        Headline::measured(
             o.get(|m| m.ratio_bulk),
             Some(o.k_ratio().0),
             "q ∫dz/k over (T₁ − T_{M−2}) between the first and last bulk rows (no extrapolation); reference: k_ratio",
@@ -949,7 +932,7 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
     );
     s.result(
         "dT_ratio",
-        headline(
+        Headline::measured(
             o.dt_ratio(),
             Some(0.85),
             "ΔT*/ΔT, T* the bulk profile extrapolated to the walls; notes §4.3 (N = 1521, ρ̄_A = 0.2, C_t = 0.5: ≈ 0.85)",
@@ -957,7 +940,7 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
     );
     s.result(
         "dT_ratio_jumps",
-        headline(
+        Headline::measured(
             o.dt_ratio_jumps(),
             Some(o.dt_ratio().0),
             "1/(1 + ε), ε = (1/Γ_b + 1/Γ_t) k_sim/L from the measured wall hit rates (eq 89, corrected); reference: dT_ratio",
@@ -966,11 +949,11 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
     let q = o.get(|m| m.q_bulk);
     s.result(
         "q_bulk",
-        headline(q, None, "energy flux through the interior mesh lines (kinetic + collisional), per unit time and length"),
+        Headline::measured(q, None, "energy flux through the interior mesh lines (kinetic + collisional), per unit time and length"),
     );
     s.result(
         "q_wall_bottom",
-        headline(
+        Headline::measured(
             o.get(|m| m.q_bottom),
             Some(q.0),
             "energy the floor gives the gas, per unit time and length; reference: q_bulk",
@@ -978,7 +961,7 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
     );
     s.result(
         "q_wall_top",
-        headline(
+        Headline::measured(
             o.get(|m| m.q_top),
             Some(q.0),
             "energy the ceiling takes from the gas, per unit time and length; reference: q_bulk",
@@ -986,25 +969,25 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
     );
     s.result(
         "k_sim",
-        headline(o.get(|m| m.k_sim), None, "q L/ΔT* (eq 87)"),
+        Headline::measured(o.get(|m| m.k_sim), None, "q L/ΔT* (eq 87)"),
     );
     s.result(
         "k_theo",
-        headline(o.get(|m| m.k_theo), None, "eq 88 with eq 67"),
+        Headline::measured(o.get(|m| m.k_theo), None, "eq 88 with eq 67"),
     );
-    s.result("ct_star", headline(o.ct_star(), None, "ΔT*/T*_b"));
+    s.result("ct_star", Headline::measured(o.ct_star(), None, "ΔT*/T*_b"));
     s.result(
         "flow_chi2",
-        headline(
+        Headline::measured(
             (o.flow_chi2(), f64::NAN),
             Some(o.flow_chi2_at_rest()),
             "mean over cells of the squared flow velocity over its block error, per initial condition; at rest (B − 1)/(B − 3) for B blocks (Student t²), ≫ 1 with convection",
         ),
     );
-    s.result("fr_star", headline(o.fr_star(), None, "g L/ΔT*"));
+    s.result("fr_star", Headline::measured(o.fr_star(), None, "g L/ΔT*"));
     s.result(
         "t_bottom_star",
-        headline(
+        Headline::measured(
             o.get(|m| m.t_star[0]),
             Some(T_BOTTOM),
             "T*_b; reference: T_b",
@@ -1012,7 +995,7 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
     );
     s.result(
         "t_top_star",
-        headline(
+        Headline::measured(
             o.get(|m| m.t_star[1]),
             Some(o.state.t_top()),
             "T*_t; reference: T_t",
@@ -1020,12 +1003,12 @@ fn write_state(o: &Outcome, plan: Plan, args: &Args) -> Result<(), Box<dyn std::
     );
     s.result(
         "q_navier_stokes",
-        headline((ns.q, f64::NAN), Some(q.0), "heat flux of the Navier–Stokes column between T*_b and T*_t with Enskog's k; reference: q_bulk"),
+        Headline::measured((ns.q, f64::NAN), Some(q.0), "heat flux of the Navier–Stokes column between T*_b and T*_t with Enskog's k; reference: q_bulk"),
     );
     if let Some((rate, _, _)) = fit {
         s.result(
             "relaxation_time",
-            headline(
+            Headline::measured(
                 (1.0 / rate, f64::NAN),
                 Some(1.0),
                 "e-folding time of the energy (kinetic + gravitational) during the relaxation, in units of τ = L²/(π²κ), fitted; reference: 1",
@@ -1374,7 +1357,7 @@ fn write_sweep_table(
                 let w = 1.0 / (r[15] * r[15]);
                 (a.0 + w, a.1 + w * r[14])
             });
-    Ok(headline(
+    Ok(Headline::measured(
         (wx / w, (1.0 / w).sqrt()),
         Some(1.044),
         "k_sim/k_theo, weighted mean over the sweep's points without convection (flow χ² ≤ twice its value at rest); notes §4.4: 1.044 ± 0.004 at ρ̄_A = 0.2",

@@ -553,15 +553,6 @@ fn plan_for(channel: &Channel, args: &Args) -> Plan {
     }
 }
 
-fn headline(x: (f64, f64), reference: Option<f64>, source: &str) -> Headline {
-    Headline {
-        value: x.0,
-        stderr: Some(x.1),
-        reference,
-        source: source.into(),
-    }
-}
-
 /// The notes' γ* for N = 7680, v₀ = 1.4 (§7): 0.0669 ± 0.0004.
 fn notes_gamma(c: &Channel) -> Option<f64> {
     (c.n == 7680 && (c.v0 - 1.4).abs() < 1e-12 && (c.density - 0.01).abs() < 1e-12)
@@ -571,7 +562,7 @@ fn notes_gamma(c: &Channel) -> Option<f64> {
 fn summarize(s: &mut Summary, a: &Analysis) {
     s.result(
         "gamma_theory",
-        headline(
+        Headline::measured(
             a.gamma_theory,
             notes_gamma(&a.channel),
             "γ* from the measured P_xy/P_yy through eq 110 (§7(a)); reference: the notes' 0.0669 ± 0.0004 for N = 7680, v₀ = 1.4",
@@ -579,7 +570,7 @@ fn summarize(s: &mut Summary, a: &Analysis) {
     );
     s.result(
         "gamma_bulk",
-        headline(
+        Headline::measured(
             a.gamma_bulk,
             Some(a.gamma_theory.0),
             "γ = τ v_x' (eq 98) measured row by row and averaged over |y| < L/4; reference: γ* (eq 110)",
@@ -587,7 +578,7 @@ fn summarize(s: &mut Summary, a: &Analysis) {
     );
     s.result(
         "gamma_bulk_ideal",
-        headline(
+        Headline::measured(
             a.gamma_bulk_ideal,
             Some(a.gamma_theory.0),
             "as gamma_bulk, with τ (eq 83) at Boltzmann's pressure nT instead of the measured p; reference: γ*",
@@ -595,7 +586,7 @@ fn summarize(s: &mut Summary, a: &Analysis) {
     );
     s.result(
         "xi",
-        headline(
+        Headline::measured(
             a.xi,
             Some(grad::stress_ratio(a.gamma_bulk.0)),
             "P_xy/P_yy; reference: eq 110 at the measured bulk γ",
@@ -603,7 +594,7 @@ fn summarize(s: &mut Summary, a: &Analysis) {
     );
     s.result(
         "xi_newton",
-        headline(
+        Headline::measured(
             (-a.gamma_bulk.0, a.gamma_bulk.1),
             None,
             "Newton's linear law ξ = −γ (eq 117) at the measured bulk γ, for comparison with xi",
@@ -611,7 +602,7 @@ fn summarize(s: &mut Summary, a: &Analysis) {
     );
     s.result(
         "Pxy",
-        headline(
+        Headline::measured(
             a.p_xy,
             Some(-a.traction.0),
             "y-flux of x-momentum through the interior mesh lines (crossings + collisions); reference: minus the top wall's traction",
@@ -619,7 +610,7 @@ fn summarize(s: &mut Summary, a: &Analysis) {
     );
     s.result(
         "Pyy",
-        headline(
+        Headline::measured(
             a.p_yy,
             None,
             "y-flux of y-momentum through the interior mesh lines",
@@ -654,7 +645,7 @@ fn summarize(s: &mut Summary, a: &Analysis) {
     if let (Some(p), Some(t_max)) = (a.theory, a.t_max) {
         s.result(
             "T_max",
-            headline(
+            Headline::measured(
                 t_max,
                 Some(p.t_max),
                 "T_max of eq 113 (corrected) fitted to T(y) over |y| < L/4, per block; reference: the fit to the pooled profile",
@@ -704,7 +695,7 @@ fn summarize(s: &mut Summary, a: &Analysis) {
     }
     s.result(
         "energy_balance",
-        headline(
+        Headline::measured(
             a.energy_balance_bulk,
             Some(0.0),
             "mean of q_y + P_xy v_x over the bulk rows, over the largest bulk |q_y|: the exact energy balance makes it 0; block errors",

@@ -457,16 +457,15 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let n = largest.n as f64;
     summary.result(
         "kurtosis",
-        Headline {
-            value: largest.kurtosis.0,
-            stderr: Some(largest.kurtosis.1),
-            reference: Some(3.0 * n / (n + 2.0)),
-            source: format!(
+        Headline::measured(
+            largest.kurtosis,
+            Some(3.0 * n / (n + 2.0)),
+            &format!(
                 "N = {}, time-weighted velocity distribution; reference: uniform on the energy \
                  sphere, 3N/(N + 2) (3 for a Maxwellian)",
                 largest.n
             ),
-        },
+        ),
     );
     let path = summary.write(&args.out)?;
     println!("random-angle points (Problem 2.4): kurtosis ⟨v⁴⟩/⟨v²⟩²");

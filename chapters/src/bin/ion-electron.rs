@@ -484,14 +484,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summary.run("collisions", total);
     summary.run("wall_seconds", wall);
     summary.run("collisions_per_second", total as f64 / wall);
-    let headline = |(v, s): (f64, f64), what: &str| Headline {
-        value: v,
-        stderr: Some(s),
-        reference: None,
-        source: format!(
+    let headline = |x: (f64, f64), what: &str| {
+        let source = format!(
             "{what} at the coldest stage (k_BT/ε = {:.3}), ρ_A = {}; block errors",
             last.temperature, args.density
-        ),
+        );
+        Headline::measured(x, None, &source)
     };
     summary.result(
         "potential_energy_per_particle",

@@ -434,18 +434,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             Scattering::HardDisk => "fourth_moment_rate_hard_disk",
             Scattering::Isotropic => "fourth_moment_rate_isotropic",
         };
-        let h = |m, s| Headline {
-            value: m,
-            stderr: Some(s),
-            reference: Some(rule.fourth_moment_rate()),
-            source: format!(
-                "slope of ln(2m₂² − m₄) against collisions per particle, {replicas} replicas; \
-                 reference: λ = (1 − ⟨cos 2ψ⟩)/4 for pairs chosen uniformly (book, maxwellization)"
-            ),
-        };
-        summary.result(key, h(m, s));
+        let source = format!(
+            "slope of ln(2m₂² − m₄) against collisions per particle, {replicas} replicas; \
+             reference: λ = (1 − ⟨cos 2ψ⟩)/4 for pairs chosen uniformly (book, maxwellization)"
+        );
+        let h = || Headline::measured((m, s), Some(rule.fourth_moment_rate()), &source);
+        summary.result(key, h());
         if rule == chosen {
-            summary.result("fourth_moment_rate", h(m, s));
+            summary.result("fourth_moment_rate", h());
         }
     }
     let h_final = first.series.last().unwrap().2;

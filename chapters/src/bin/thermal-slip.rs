@@ -428,15 +428,6 @@ fn write_system(o: &Outcome, dir: &Path) -> Result<(), Box<dyn std::error::Error
     Ok(())
 }
 
-fn headline(x: (f64, f64), reference: Option<f64>, source: &str) -> Headline {
-    Headline {
-        value: x.0,
-        stderr: Some(x.1),
-        reference,
-        source: source.into(),
-    }
-}
-
 /// Table 5's numbers for the system, |v_z| = 0.015 ± 0.002 and |q/8p| = 0.016 ± 0.003 (N = 1444), and
 /// 0.014 ± 0.003, 0.020 ± 0.001 (N = 8100).
 fn notes_row(n: usize) -> Option<(f64, f64)> {
@@ -451,7 +442,7 @@ fn summarize(s: &mut Summary, o: &Outcome, suffix: &str) {
     let notes = notes_row(o.system.n);
     s.result(
         &format!("v_slip{suffix}"),
-        headline(
+        Headline::measured(
             o.v_slip,
             Some(-o.q_over_8p.0),
             "v_z in the mesh columns next to the side walls, rows at 20–80 % of the height; reference: −q/(8p) (eq 58); block errors",
@@ -459,7 +450,7 @@ fn summarize(s: &mut Summary, o: &Outcome, suffix: &str) {
     );
     s.result(
         &format!("q_over_8p{suffix}"),
-        headline(
+        Headline::measured(
             o.q_over_8p,
             notes.map(|r| r.1),
             "q_z/(8p) in the bulk of [B] (rows at 20–80 % of the height); reference: Table 5's |q/8p|",
@@ -467,7 +458,7 @@ fn summarize(s: &mut Summary, o: &Outcome, suffix: &str) {
     );
     s.result(
         &format!("v_slip_magnitude{suffix}"),
-        headline(
+        Headline::measured(
             (o.v_slip.0.abs(), o.v_slip.1),
             notes.map(|r| r.0),
             "|v_z| next to the side walls; reference: Table 5's |v_z|",
@@ -475,11 +466,11 @@ fn summarize(s: &mut Summary, o: &Outcome, suffix: &str) {
     );
     s.result(
         &format!("pressure{suffix}"),
-        headline(o.p, None, "p = tr P/2 in the bulk of [B]"),
+        Headline::measured(o.p, None, "p = tr P/2 in the bulk of [B]"),
     );
     s.result(
         &format!("q{suffix}"),
-        headline(o.q, None, "q_z in the bulk of [B]"),
+        Headline::measured(o.q, None, "q_z in the bulk of [B]"),
     );
 }
 
