@@ -240,7 +240,9 @@ impl Cells {
     #[inline]
     pub fn remove(&mut self, i: usize, cell: usize) {
         let (p, n) = (self.prev[i], self.next[i]);
-        let (h, count) = Self::unpack(self.head[cell]);
+        // `i` is in the list, so its length is at least 1 and its first disk is a disk
+        let (h, count) = Self::split(self.head[cell]);
+        debug_assert!(count > 0, "disk {i} is not in cell {cell}");
         let first = if p == NONE {
             n
         } else {
