@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Compares two builds of the engine's `speed` example the way the speed chapter's steps 14 on do:
+# Compares two builds of the engine's `speed` example as the book's speed diary does from step 14 on:
 # both at once, one on each core (taskset), the cores swapped from pair to pair, so that the load of
 # the host, which moves a single run by tens of per cent on these virtual machines, falls on both.
 #

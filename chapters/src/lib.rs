@@ -60,6 +60,7 @@ mod book {
         Engine => "engine.md",
         Measurements => "measurements.md",
         Bench => "bench.md",
+        SpeedDiary => "speed-diary.md",
         Speed => "speed.md",
         TwoBalls => "two-balls.md",
         HardRods => "hard-rods.md",

@@ -5,7 +5,7 @@
 //! `cargo run --release -p engine --example fingerprint -- N RHO COLLISIONS`
 //!
 //! An optimisation of the engine that leaves the dynamics alone leaves this number unchanged; the
-//! speed work of the bench chapter was checked with such a hash at every step (`10000 0.3 3000000`
+//! speed work of the book (its speed diary) was checked with such a hash at every step (`10000 0.3 3000000`
 //! gives `8ab58b5158e8a589` with the engine before it and after it).
 use engine::{Free, Simulation, init};
 

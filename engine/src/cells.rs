@@ -70,9 +70,9 @@ impl Neighbour {
 /// Relative margin by which a cell exceeds its requested side after rounding.
 const SIDE_MARGIN: f64 = 1e-12;
 
-/// What one cell crossing costs, in predictions of a candidate pair: the cell-side sweep of the
-/// bench chapter's step 11 at ρ_A = 0.05 (N = 10⁴) fits about 115 ns per crossing and 21 ns per
-/// candidate.
+/// What one cell crossing costs, in predictions of a candidate pair: the cell-side sweep of step
+/// 11 in the book's speed diary, at ρ_A = 0.05 (N = 10⁴), fits about 115 ns per crossing and 21 ns
+/// per candidate.
 const CROSSING_OVER_CANDIDATE: f64 = 5.6;
 
 /// Below this multiple of the interaction range the cost model's optimum is too shallow to be worth

@@ -130,7 +130,7 @@ const REBASE_EVENTS_PER_DISK: u64 = 16;
 /// next event's lines come from there in time anyway, and the stage only adds its work: on the
 /// Intel Xeon, N = 10⁴ ran a median 6 % faster without it (faster in 33 pairs of 44), 3·10⁴ a
 /// median 10 % (7 of 12), and at 10⁵ it made no difference; on the AMD EPYC it gave 5 % at 10⁵;
-/// on both, 6–7 % at 10⁶ (the bench chapter, steps 14 and 15).
+/// on both, 6–7 % at 10⁶ (the book's speed diary, steps 14 and 15).
 const SECOND_STAGE_DISKS: usize = 50_000;
 
 /// The simulator: disks in a box under a law of flight `F`, with future event list queue `Q` (by
