@@ -24,6 +24,7 @@ Needs binutils' `addr2line` and, for perf, `perf` and `readelf`.
 import bisect
 import collections
 import re
+import signal
 import subprocess
 import sys
 
@@ -140,8 +141,10 @@ def main(argv):
     elif len(argv) == 3 and argv[0] == 'perf':
         perf(argv[1], argv[2], **opts)
     else:
-        sys.exit(__doc__)
+        print(__doc__, file=sys.stderr)
+        sys.exit(2)
 
 
 if __name__ == '__main__':
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # quietly, when piped into `head`
     main(sys.argv[1:])
