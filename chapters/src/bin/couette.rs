@@ -629,17 +629,15 @@ fn summarize(s: &mut Summary, a: &Analysis) {
         ("Pxy_spread", &a.p_xy_rows, a.p_xy.0, "0.1 %"),
         ("Pyy_spread", &a.p_yy_rows, a.p_yy.0, "0.008 %"),
     ] {
-        let (value, error) = spread(rows, mean);
         s.result(
             key,
-            Headline {
-                value,
-                stderr: Some(error),
-                reference: None,
-                source: format!(
+            Headline::measured(
+                spread(rows, mean),
+                None,
+                &format!(
                     "rms relative departure of the interior rows from the mean; stderr: the rms relative error of one row; the notes report about {notes} for N = 2539"
                 ),
-            },
+            ),
         );
     }
     if let (Some(p), Some(t_max)) = (a.theory, a.t_max) {
@@ -664,12 +662,11 @@ fn summarize(s: &mut Summary, a: &Analysis) {
     let m = a.t.len();
     s.result(
         "T_middle",
-        Headline {
-            value: a.t_middle(),
-            stderr: Some(0.5 * (a.t[(m - 1) / 2].1 + a.t[m / 2].1)),
-            reference: a.theory.map(|p| p.t_max),
-            source: "T of the middle row(s); reference: the fitted T_max".into(),
-        },
+        Headline::measured(
+            (a.t_middle(), 0.5 * (a.t[(m - 1) / 2].1 + a.t[m / 2].1)),
+            a.theory.map(|p| p.t_max),
+            "T of the middle row(s); reference: the fitted T_max",
+        ),
     );
     if let Some(lambda) = a.wall_layer {
         s.result(

@@ -400,14 +400,11 @@ fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
     chart.write(&args.out, "speeds")?;
     summary.result(
         "speed_chi2_per_dof",
-        Headline {
-            value: chi2 / dof as f64,
-            stderr: Some((2.0 / dof as f64).sqrt()),
-            reference: Some(1.0),
-            source: format!(
-                "χ²/dof of the histogram against 2D Maxwell, {dof} bins, block error bars"
-            ),
-        },
+        Headline::measured(
+            (chi2 / dof as f64, (2.0 / dof as f64).sqrt()),
+            Some(1.0),
+            &format!("χ²/dof of the histogram against 2D Maxwell, {dof} bins, block error bars"),
+        ),
     );
     summary.result(
         "speed_max_deviation",
