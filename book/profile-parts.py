@@ -19,7 +19,7 @@ The speed chapter's table of parts was made with it:
 `callgrind BINARY A [B PER]`: instructions per unit (PER: the collisions between the two runs,
 whose difference takes the set-up out). `perf BINARY DATA`: shares of the samples. Options after
 these: `--root NAME` (default step_observed) and `--depth K` (frames below the root, default 1).
-Needs binutils' `addr2line` and, for perf, `perf` and `readelf`.
+Needs binutils' `addr2line` and, for perf, `perf`, `readelf` and `nm`.
 """
 import bisect
 import collections
@@ -27,6 +27,13 @@ import re
 import signal
 import subprocess
 import sys
+
+
+def bare(name):
+    """A demangled function name without its path, generic arguments or argument list."""
+    while re.search(r'<[^<>]*>', name):
+        name = re.sub(r'<[^<>]*>', '', name)
+    return re.sub(r'\(.*', '', name).split('::')[-1]
 
 
 def frames(binary, addrs):
@@ -41,8 +48,7 @@ def frames(binary, addrs):
             cur = int(line, 16)
             chains[cur] = []
         elif cur is not None and not line.startswith('/') and not line.startswith('??:'):
-            name = re.sub(r'\(.*', '', re.sub(r'<[^<>]*>', '', re.sub(r'<[^<>]*>', '', line)))
-            chains[cur].append(name.split('::')[-1])
+            chains[cur].append(bare(line))
     return {a: list(reversed(c)) for a, c in chains.items()}
 
 
@@ -109,7 +115,7 @@ def perf(binary, data, root='step_observed', depth=1):
     def function(a):
         k = bisect.bisect_right(syms, (a, float('inf'), '')) - 1
         if k >= 0 and syms[k][0] <= a < syms[k][0] + syms[k][1]:
-            return re.sub(r'<[^<>]*>', '', syms[k][2]).split('::')[-1]
+            return bare(syms[k][2])
         return None
     chains = frames(binary, [a for a in counts if a])
     by = collections.Counter()
