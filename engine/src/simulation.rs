@@ -130,7 +130,10 @@ const REBASE_EVENTS_PER_DISK: u64 = 16;
 /// next event's lines come from there in time anyway, and the stage only adds its work: on the
 /// Intel Xeon, N = 10⁴ ran a median 6 % faster without it (faster in 33 pairs of 44), 3·10⁴ a
 /// median 10 % (7 of 12), and at 10⁵ it made no difference; on the AMD EPYC it gave 5 % at 10⁵;
-/// on both, 6–7 % at 10⁶ (the book's speed diary, steps 14 and 15).
+/// on both, 6–7 % at 10⁶ (the book's speed diary, steps 14 and 15). On a Zen 1 EPYC, with a
+/// quarter of the Xeon's level-2 cache per core, the threshold holds too: the stage at every N
+/// ran a median 10 % slower at 10⁴ and 6 % at 3·10⁴ (no pair of 18 faster), and leaving it out
+/// at 10⁵ a median 3 % slower.
 const SECOND_STAGE_DISKS: usize = 50_000;
 
 /// The simulator: disks in a box under a law of flight `F`, with future event list queue `Q` (by
