@@ -82,8 +82,8 @@ impl Summary {
     }
 }
 
-/// The processor this program runs on and how many cores it may use, e.g. "AMD EPYC (family 25,
-/// model 1), 2 cores": the first processor of `/proc/cpuinfo` ("unknown processor" where there is
+/// The processor this program runs on and how many cores it may use, as "<model name> (family F,
+/// model M), C cores": the first processor of `/proc/cpuinfo` ("unknown processor" where there is
 /// none). The model name alone does not tell a processor's generations apart.
 pub fn machine() -> String {
     let cpuinfo = std::fs::read_to_string("/proc/cpuinfo").unwrap_or_default();
@@ -99,6 +99,23 @@ pub fn machine() -> String {
     }
     let cores = std::thread::available_parallelism().map_or(1, usize::from);
     format!("{name}, {cores} cores")
+}
+
+/// A numeric table as a JSON array of objects keyed by `header` (NaN as null), for `summary.json`:
+/// the rows of a CSV file in the form scripts read.
+pub fn table_json(header: &[&str], rows: &[Vec<f64>]) -> Value {
+    let num = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
+    rows.iter()
+        .map(|r| {
+            Value::Object(
+                header
+                    .iter()
+                    .zip(r)
+                    .map(|(k, &x)| (k.to_string(), num(x)))
+                    .collect(),
+            )
+        })
+        .collect()
 }
 
 /// Writes a CSV file with a header row and numeric rows.
