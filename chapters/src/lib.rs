@@ -4,6 +4,7 @@
 
 pub mod checkpoint;
 pub mod fields;
+pub mod notebook;
 pub mod output;
 pub mod plot;
 pub mod stationary;
@@ -60,8 +61,6 @@ mod book {
         Introduction => "introduction.md",
         Engine => "engine.md",
         Measurements => "measurements.md",
-        Bench => "bench.md",
-        SpeedDiary => "speed-diary.md",
         Speed => "speed.md",
         TwoBalls => "two-balls.md",
         HardRods => "hard-rods.md",
