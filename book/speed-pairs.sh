@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Compares two builds of the engine's `speed` example as the book's speed diary does from step 14 on:
-# both at once, one on each core (taskset), the cores swapped from pair to pair, so that the load of
-# the host, which moves a single run by tens of per cent on these virtual machines, falls on both.
+# Compares two builds of the engine's `speed` example in pairs, both at once, one on each core
+# (taskset), the cores swapped from pair to pair, so that the load of
+# the host, which moves a single run by tens of per cent on a shared machine, falls on both.
 #
 #   book/speed-pairs.sh OLD NEW PAIRS N RHO
 #
