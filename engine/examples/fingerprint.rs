@@ -4,9 +4,8 @@
 //!
 //! `cargo run --release -p engine --example fingerprint -- N RHO COLLISIONS`
 //!
-//! An optimisation of the engine that leaves the dynamics alone leaves this number unchanged; the
-//! speed work of the book (its speed diary) was checked with such a hash at every step (`10000 0.3 3000000`
-//! gives `8ab58b5158e8a589` with the engine before it and after it).
+//! An optimisation of the engine that leaves the dynamics alone leaves this number unchanged:
+//! `10000 0.3 3000000` gives `8ab58b5158e8a589`, from any queue, storage order or build of the engine.
 use engine::{Free, Simulation, init};
 
 fn main() {

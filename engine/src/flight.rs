@@ -1,4 +1,4 @@
-//! Free flight between events: straight lines, or parabolas under uniform gravity (notes Fig. 2, step 2).
+//! Free flight between events: straight lines, or parabolas under uniform gravity (the second box of the notes' Fig. 2).
 //!
 //! The law of flight is a type parameter of the simulation, so a scene without gravity carries no trace
 //! of it on the hot path: [`Free`] is a zero-sized type whose methods compile to the straight-line forms.

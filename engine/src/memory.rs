@@ -4,7 +4,7 @@
 //! Beyond about 10⁵ disks the arrays of the engine (some 340 bytes per disk) far outgrow the reach
 //! of the processor's address-translation cache (typically some 1500 entries, 6 MiB with 4 KiB
 //! pages), so most loads of an event's disk, list, tree path or neighbours first walk the page
-//! table; on 2 MiB pages the same entries cover 3 GiB. In its `madvise` mode (this machine's
+//! table; on 2 MiB pages the same entries cover 3 GiB. In its `madvise` mode (a common
 //! setting of `/sys/kernel/mm/transparent_hugepage/enabled`) Linux gives huge pages to memory the
 //! program asks them for before first touching it, so the large arrays are allocated here,
 //! advised, and only then filled.

@@ -1,6 +1,6 @@
 //! Disks and their species.
 //!
-//! Particles are updated lazily (notes Fig. 2, step 2): each stores the time `t` at which its position
+//! Particles are updated lazily (the second box of the notes' Fig. 2): each stores the time `t` at which its position
 //! and velocity are exact, and is moved to the present only when one of its events, or a measurement,
 //! needs it.
 use serde::{Deserialize, Serialize};

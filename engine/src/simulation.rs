@@ -635,7 +635,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.particles.len() >= SECOND_STAGE_DISKS
     }
 
-    /// Brings disk `i` to the present along its flight (lazy update, Fig. 2 step 2).
+    /// Brings disk `i` to the present along its flight (the lazy update of Fig. 2).
     #[inline]
     fn advance<O: Observer>(&mut self, i: usize, obs: &mut O) {
         let p = &mut self.particles[i];
@@ -663,8 +663,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     ///
     /// The candidates are gathered first, so that this loop carries no dependence from one disk to
     /// the next but the list's header: the loads of the partners and the square roots and divisions
-    /// of eq 19 can overlap (the gain measured was within this machine's noise; the split keeps the
-    /// arithmetic apart from the linked lists).
+    /// of eq 19 can overlap; the split also keeps the arithmetic apart from the linked lists.
     #[inline]
     fn predict_near(&mut self, i: usize) {
         if self.steps.is_empty() {
