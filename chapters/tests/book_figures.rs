@@ -43,8 +43,10 @@ fn every_figure_in_the_book_has_its_command() {
                 r[0]
             );
         }
+        let bin = format!("{root}/chapters/src/bin/{}", r[1]);
         assert!(
-            std::path::Path::new(&format!("{root}/chapters/src/bin/{}.rs", r[1])).exists(),
+            std::path::Path::new(&format!("{bin}.rs")).exists()
+                || std::path::Path::new(&format!("{bin}/main.rs")).exists(),
             "no binary {}",
             r[1]
         );
