@@ -16,7 +16,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Bumped whenever the layout of any saved state changes.
-pub const FORMAT_VERSION: u32 = 9;
+pub const FORMAT_VERSION: u32 = 8;
 const MAGIC: &[u8; 8] = b"EDMDCKPT";
 
 /// Why a checkpoint could not be written or read.

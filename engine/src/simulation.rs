@@ -308,7 +308,6 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 r,
                 v: d.v,
                 t: 0.0,
-                seen: 0.0,
                 counter: 0,
                 cell,
                 species: d.species as u32,
@@ -639,32 +638,13 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// Brings disk `i` to the present along its flight (the lazy update of Fig. 2).
     #[inline]
     fn advance<O: Observer>(&mut self, i: usize, obs: &mut O) {
-        self.report_flight(i, obs);
         let p = &mut self.particles[i];
         let dt = self.now - p.t;
         if dt > 0.0 {
+            obs.flight(self.ids[i] as usize, p, dt);
             (p.r, p.v) = self.flight.advance(p.r, p.v, dt);
         }
         p.t = self.now;
-    }
-
-    /// Tells `obs` of disk `i`'s flight from where it was last told (its clock, or a later
-    /// measurement's) to the present, without moving the disk.
-    fn report_flight<O: Observer>(&mut self, i: usize, obs: &mut O) {
-        let p = &mut self.particles[i];
-        if p.seen < p.t {
-            p.seen = p.t;
-        }
-        let dt = self.now - p.seen;
-        if dt > 0.0 {
-            let mut from = *p;
-            if from.seen > from.t {
-                (from.r, from.v) = self.flight.advance(p.r, p.v, p.seen - p.t);
-                from.t = from.seen;
-            }
-            obs.flight(self.ids[i] as usize, &from, dt);
-        }
-        p.seen = self.now;
     }
 
     /// Predicts every event of `i` in its neighbourhood (own cell and the eight around it), plus its
@@ -843,7 +823,6 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let dt = self.now;
         for p in &mut self.particles {
             p.t -= dt;
-            p.seen -= dt;
         }
         self.lists.shift(dt);
         for t in &mut self.timers {
@@ -883,23 +862,19 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.queue.set(self.particles.len() + k, rel);
     }
 
-    /// Tells `obs` of every disk's flight up to the present (needed before closing a time average),
-    /// without moving any disk: the stored states stay as the dynamics left them, so a run observed
-    /// in 20 blocks or in 40 follows the same trajectory bit for bit. Read positions with
-    /// [`Simulation::state`].
+    /// Brings every disk to the present, reporting the flights to `obs` (needed before reading positions
+    /// or closing a time average).
     pub fn sync<O: Observer>(&mut self, obs: &mut O) {
         // in index order, so that what observers add up does not depend on the storage order
         for i in 0..self.particles.len() {
-            self.report_flight(self.slot(i), obs);
+            self.advance(self.slot(i), obs);
         }
     }
 
     /// Multiplies every velocity by `factor` at the present (a velocity-rescaling thermostat step:
     /// it changes the kinetic energy, and every predicted event with it, so all are predicted again).
     pub fn rescale_velocities(&mut self, factor: f64) {
-        for i in 0..self.particles.len() {
-            self.advance(i, &mut ());
-        }
+        self.sync(&mut ());
         for p in &mut self.particles {
             p.v = factor * p.v;
             p.counter = p.counter.wrapping_add(1);
