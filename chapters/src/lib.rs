@@ -61,6 +61,7 @@ mod book {
         Introduction => "introduction.md",
         Engine => "engine.md",
         Measurements => "measurements.md",
+        Design => "design.md",
         Speed => "speed.md",
         TwoBalls => "two-balls.md",
         HardRods => "hard-rods.md",
