@@ -13,11 +13,14 @@ use crate::flight::{Flight, Free};
 use crate::observe::{Contact, Observer};
 use crate::particles::{Particle, Species};
 use crate::potential::{PairPotential, Steps};
-use crate::prediction::{contact_time, linear_exit_time};
 use crate::vec2::Vec2;
 use crate::walls::{Side, Wall, Walls, profile_temperature, validate_profiles};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
+
+mod measure;
+mod predict;
+mod setup;
 
 /// A disk to put in the box: position, velocity and species index.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -175,188 +178,6 @@ pub struct Simulation<F: Flight = Free, Q: EventQueue = Cbt4> {
 }
 
 impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
-    /// Builds the simulation from a scene, the disks in it, the law of flight and a seed for the
-    /// random numbers of thermal walls. Checks every parameter and the initial state (inside the box,
-    /// no overlaps) and initialises the future event list (Fig. 2, steps 0a and 0b).
-    pub fn new(scene: &Scene, disks: &[Disk], flight: F, seed: u64) -> Result<Self, InputError> {
-        let n = disks.len();
-        if n == 0 {
-            return Err(InputError::range("n", 0, "n ≥ 1"));
-        }
-        // (the cells' heads bound the disks more tightly: `Cells::new` refuses more, below)
-        if n + scene.timers >= MAX_DISKS {
-            return Err(InputError::range("n", n, format!("n < {MAX_DISKS}")));
-        }
-        for (name, l) in [("box width", scene.lx), ("box height", scene.ly)] {
-            if !(l > 0.0 && l.is_finite()) {
-                return Err(InputError::range(name, l, "a finite length > 0"));
-            }
-        }
-        scene.walls.validate()?;
-        validate_profiles(&scene.walls, &scene.profiles)?;
-        let g = flight.g();
-        if !(g >= 0.0 && g.is_finite()) {
-            return Err(InputError::range("g", g, "g ≥ 0 (finite), pointing to −y"));
-        }
-        if g > 0.0 && scene.walls.periodic_axis(1) {
-            return Err(InputError::Contradiction(
-                "walls: gravity along y needs a floor and a ceiling, not periodic bottom/top"
-                    .into(),
-            ));
-        }
-        if scene.species.is_empty() {
-            return Err(InputError::range("species", 0, "at least one species"));
-        }
-        for s in &scene.species {
-            if !(s.mass > 0.0 && s.mass.is_finite()) {
-                return Err(InputError::range("mass", s.mass, "m > 0 (finite)"));
-            }
-            if !(s.sigma > 0.0 && s.sigma.is_finite()) {
-                return Err(InputError::range("sigma", s.sigma, "σ > 0 (finite)"));
-            }
-        }
-        let ns = scene.species.len();
-        let mut contact = vec![0.0; ns * ns];
-        for a in 0..ns {
-            for b in 0..ns {
-                contact[a * ns + b] = 0.5 * (scene.species[a].sigma + scene.species[b].sigma);
-            }
-        }
-        // left empty for a scene of plain hard disks, so the prediction loop never looks at it
-        let mut steps: Vec<Option<Steps>> = Vec::new();
-        if !scene.potentials.is_empty() {
-            steps = vec![None; ns * ns];
-        }
-        for pp in &scene.potentials {
-            let [a, b] = pp.species;
-            if a >= ns || b >= ns {
-                return Err(InputError::range(
-                    "potential species",
-                    format!("{a}, {b}"),
-                    format!("indices below {ns}"),
-                ));
-            }
-            pp.steps.validate()?;
-            if steps[a * ns + b].is_some() {
-                return Err(InputError::Contradiction(format!(
-                    "potentials: species pair ({a}, {b}) is given twice"
-                )));
-            }
-            for (x, y) in [(a, b), (b, a)] {
-                steps[x * ns + y] = Some(pp.steps.clone());
-                contact[x * ns + y] = pp.steps.core.unwrap_or(0.0);
-            }
-        }
-        let range = contact
-            .iter()
-            .copied()
-            .chain(steps.iter().flatten().map(Steps::range))
-            .fold(0.0, f64::max);
-        let l = [scene.lx, scene.ly];
-        let periodic = [scene.walls.periodic_axis(0), scene.walls.periodic_axis(1)];
-        let side = scene
-            .cell_side
-            .unwrap_or_else(|| Cells::default_side(l, periodic, range, n));
-        if !(side >= range && side.is_finite()) {
-            return Err(InputError::range(
-                "cell side",
-                side,
-                format!("≥ the interaction range {range} (finite)"),
-            ));
-        }
-        if !(1..=255).contains(&scene.list_capacity) {
-            return Err(InputError::range(
-                "list capacity",
-                scene.list_capacity,
-                "1 … 255 events per disk",
-            ));
-        }
-        let mut cells = Cells::new(l, periodic, side, n)?;
-
-        let mut particles = crate::memory::with_capacity(n);
-        for (i, d) in disks.iter().enumerate() {
-            let s = scene.species.get(d.species).ok_or_else(|| {
-                InputError::range("species", d.species, format!("an index below {ns}"))
-            })?;
-            if !(d.v.x.is_finite() && d.v.y.is_finite()) {
-                return Err(InputError::range(
-                    "velocity",
-                    format!("{:?} (disk {i})", d.v),
-                    "finite",
-                ));
-            }
-            let mut r = d.r;
-            for a in 0..2 {
-                let x = r.get_mut(a);
-                let ok = if periodic[a] {
-                    *x = x.rem_euclid(l[a]);
-                    x.is_finite()
-                } else {
-                    *x >= 0.5 * s.sigma && *x <= l[a] - 0.5 * s.sigma
-                };
-                if !ok {
-                    return Err(InputError::range(
-                        "position",
-                        format!("{:?} (disk {i})", d.r),
-                        "inside the box, at least σ/2 from every wall",
-                    ));
-                }
-            }
-            let cell = cells.locate(r);
-            cells.insert(i, cells.index(cell));
-            particles.push(Particle {
-                r,
-                v: d.v,
-                t: 0.0,
-                counter: 0,
-                cell,
-                species: d.species as u32,
-            });
-        }
-        let mut sim = Simulation {
-            flight,
-            walls: scene.walls,
-            profiles: scene.profiles.clone(),
-            l,
-            periodic,
-            species: scene.species.clone(),
-            contact,
-            steps,
-            well_energy: 0.0,
-            particles,
-            ids: (0..n as u32).collect(),
-            slots: (0..n as u32).collect(),
-            lists: EventLists::new(n, scene.list_capacity),
-            cells,
-            queue: Q::with_leaves(n + scene.timers),
-            timers: vec![f64::INFINITY; scene.timers],
-            now: 0.0,
-            origin: 0.0,
-            rng: Xoshiro256PlusPlus::seed_from_u64(seed),
-            counters: Counters::default(),
-            virial: 0.0,
-            closest_contact2: f64::INFINITY,
-            tally: [WallTally::default(); 4],
-            events_since_rebase: 0,
-            near: Candidates::default(),
-        };
-        let closest = sim.min_contact_ratio();
-        if closest < 1.0 - 1e-12 {
-            return Err(InputError::range(
-                "initial state",
-                format!("closest pair at {closest:.6} × contact distance"),
-                "no overlapping disks",
-            ));
-        }
-        sim.well_energy = sim.stepped_energy();
-        sim.sort_by_cell();
-        for i in 0..n {
-            sim.predict_all(i, None);
-            sim.queue.set(i, sim.lists.min_time(i));
-        }
-        Ok(sim)
-    }
-
     /// Executes the next event, skipping stale ones, with no observer.
     pub fn step(&mut self) -> Outcome {
         self.step_observed(&mut ())
@@ -647,153 +468,20 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         p.t = self.now;
     }
 
-    /// Predicts every event of `i` in its neighbourhood (own cell and the eight around it), plus its
-    /// next boundary (cell side or wall). `skip` is a partner known not to be met first.
-    fn predict_all(&mut self, i: usize, skip: Option<usize>) {
-        let c = self.particles[i].cell;
-        self.near.clear();
-        let not = [i as u32, skip.map_or(NONE, |s| s as u32)];
-        (self.cells).gather_around(&mut self.near, c, not, &self.particles);
-        self.predict_near(i);
-        self.predict_boundary(i);
-    }
-
-    /// Predicts the collisions of `i` (already at the present) with the candidates in `near`, each
-    /// seen through its periodic shift.
-    ///
-    /// The candidates are gathered first, so that this loop carries no dependence from one disk to
-    /// the next but the list's header: the loads of the partners and the square roots and divisions
-    /// of eq 19 can overlap; the split also keeps the arithmetic apart from the linked lists.
-    #[inline]
-    fn predict_near(&mut self, i: usize) {
-        if self.steps.is_empty() {
-            self.predict_near_in::<false>(i);
-        } else {
-            self.predict_near_stepped(i);
-        }
-    }
-
-    /// [`predict_near`](Self::predict_near) in a scene with stepped potentials, out of line.
-    #[inline(never)]
-    fn predict_near_stepped(&mut self, i: usize) {
-        self.predict_near_in::<true>(i);
-    }
-
-    /// [`predict_near`](Self::predict_near), compiled once for scenes with stepped potentials and
-    /// once for plain hard disks (`STEPPED` false), whose loop has no call in it.
-    #[inline(always)]
-    fn predict_near_in<const STEPPED: bool>(&mut self, i: usize) {
-        let pi = self.particles[i];
-        let ns = self.species.len();
-        let row = pi.species as usize * ns;
-        let (particles, mut list) = (&self.particles, self.lists.list_mut(i));
-        let (now, flight, contact, steps) = (self.now, self.flight, &self.contact, &self.steps);
-        let overflows = &mut self.counters.overflows;
-        for &(k, shift) in self.near.as_slice() {
-            let pk = &particles[k as usize];
-            let (rk, vk) = flight.advance(pk.r, pk.v, now - pk.t);
-            let pair = row + pk.species as usize;
-            let (r, v) = (pi.r - (rk + shift), pi.v - vk);
-            let (dt, meets) = match steps.get(pair).filter(|_| STEPPED) {
-                Some(Some(st)) => st.next_time(r, v).map_or((0.0, false), |t| (t, true)),
-                _ => contact_time(r, v, contact[pair]),
-            };
-            let target = Target::Disk {
-                partner: k,
-                counter: pk.counter,
-            };
-            if !list.push_if(Event::new(now + dt, target), meets) {
-                *overflows += 1;
-            }
-        }
-    }
-
-    /// Predicts when `i` (at the present) leaves its cell, and whether through a wall: in a cell at a
-    /// wall, that side's level is where the disk's rim touches the wall.
-    #[inline]
-    fn predict_boundary(&mut self, i: usize) {
-        if self.periodic == [true, true] {
-            self.predict_boundary_in::<false>(i);
-        } else {
-            self.predict_boundary_walled(i);
-        }
-    }
-
-    /// [`predict_boundary`](Self::predict_boundary) in a box with walls, out of line.
-    #[inline(never)]
-    fn predict_boundary_walled(&mut self, i: usize) {
-        self.predict_boundary_in::<true>(i);
-    }
-
-    /// [`predict_boundary`](Self::predict_boundary), compiled once for a box with walls and once
-    /// for a box periodic along both axes (`WALLS` false), where every boundary is a cell side.
-    #[inline(always)]
-    fn predict_boundary_in<const WALLS: bool>(&mut self, i: usize) {
-        let p = self.particles[i];
-        let c = p.cell;
-        // per axis: time to the exit, whether through the upper side, whether that side is a wall
-        let mut exits = [(f64::INFINITY, false, false); 2];
-        for (axis, &ca) in c.iter().enumerate() {
-            let (mut lo, mut hi) = self.cells.bounds(axis, ca);
-            let walled = WALLS && !self.periodic[axis];
-            let at_lo = walled && ca == 0;
-            let at_hi = walled && ca as usize + 1 == self.cells.m[axis];
-            if at_lo {
-                lo = self.wall_level(i, Side::of(axis, false));
-            }
-            if at_hi {
-                hi = self.wall_level(i, Side::of(axis, true));
-            }
-            let exit = if axis == 0 {
-                linear_exit_time(p.r.x, p.v.x, lo, hi)
-            } else {
-                self.flight.exit_time_y(p.r.y, p.v.y, lo, hi)
-            };
-            if let Some((dt, upper)) = exit {
-                exits[axis] = (dt, upper, if upper { at_hi } else { at_lo });
-            }
-        }
-        // x on a tie, as a select: which axis comes first is a coin toss
-        let y_first = exits[1].0 < exits[0].0;
-        let (dt, upper, wall) = std::hint::select_unpredictable(y_first, exits[1], exits[0]);
-        if dt < f64::INFINITY {
-            let side = Side::of(usize::from(y_first), upper);
-            let target = if wall {
-                Target::Wall(side)
-            } else {
-                Target::Cross(side)
-            };
-            if !self.lists.push(i, Event::new(self.now + dt, target)) {
-                self.counters.overflows += 1;
-            }
-        }
-    }
-
-    /// The coordinate of the centre of disk `i` when it touches the wall on `side`.
-    #[inline]
-    fn wall_level(&self, i: usize, side: Side) -> f64 {
-        let half = 0.5 * self.species[self.particles[i].species as usize].sigma;
-        if side.is_upper() {
-            self.l[side.axis()] - half
-        } else {
-            half
-        }
-    }
-
     /// The index of the disk in storage slot `i`.
     #[inline]
-    fn id(&self, i: usize) -> usize {
+    pub(super) fn id(&self, i: usize) -> usize {
         self.ids[i] as usize
     }
 
     /// The storage slot of disk `i`.
     #[inline]
-    fn slot(&self, i: usize) -> usize {
+    pub(super) fn slot(&self, i: usize) -> usize {
         self.slots[i] as usize
     }
 
     #[inline]
-    fn mass(&self, i: usize) -> f64 {
+    pub(super) fn mass(&self, i: usize) -> f64 {
         self.species[self.particles[i].species as usize].mass
     }
 
@@ -806,7 +494,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// instruction, and `round` is a call to the C library. The numbers are those of
     /// x − L·round(x/L), since such a separation is never within L/6 of ±L/2.
     #[inline]
-    fn nearest_image(&self, mut r: Vec2) -> Vec2 {
+    pub(super) fn nearest_image(&self, mut r: Vec2) -> Vec2 {
         for a in 0..2 {
             if self.periodic[a] {
                 let (x, l) = (r.get_mut(a), self.l[a]);
@@ -819,7 +507,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
 
     /// Moves the clock origin to the present: every stored time shifts by −now, so the times between
     /// events keep their digits however long the run.
-    fn rebase(&mut self) {
+    pub(super) fn rebase(&mut self) {
         let dt = self.now;
         for p in &mut self.particles {
             p.t -= dt;
@@ -844,7 +532,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// Renumbers the storage in cell order (see [`crate::reorder`]): particles, their event lists
     /// and the partners named in them, the cells' lists and the slot tables. The queue's leaves are
     /// left to the caller (every leaf must be set again).
-    fn sort_by_cell(&mut self) {
+    pub(super) fn sort_by_cell(&mut self) {
         let order = self.cells.disks_in_cell_order();
         let renamed = crate::reorder::inverse(&order);
         crate::reorder::permute_chunks(&mut self.particles, 1, &order);
@@ -853,235 +541,5 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.lists.renumber(&order, &renamed);
         let particles = &self.particles;
         self.cells.refill(|k| particles[k].cell);
-    }
-
-    /// Schedules timer `k` to go off at absolute time `t` (replacing any earlier setting).
-    pub fn set_timer(&mut self, k: usize, t: f64) {
-        let rel = t - self.origin;
-        self.timers[k] = rel;
-        self.queue.set(self.particles.len() + k, rel);
-    }
-
-    /// Brings every disk to the present, reporting the flights to `obs` (needed before reading positions
-    /// or closing a time average).
-    pub fn sync<O: Observer>(&mut self, obs: &mut O) {
-        // in index order, so that what observers add up does not depend on the storage order
-        for i in 0..self.particles.len() {
-            self.advance(self.slot(i), obs);
-        }
-    }
-
-    /// Multiplies every velocity by `factor` at the present (a velocity-rescaling thermostat step:
-    /// it changes the kinetic energy, and every predicted event with it, so all are predicted again).
-    pub fn rescale_velocities(&mut self, factor: f64) {
-        self.sync(&mut ());
-        for p in &mut self.particles {
-            p.v = factor * p.v;
-            p.counter = p.counter.wrapping_add(1);
-        }
-        for i in 0..self.particles.len() {
-            self.lists.clear(i);
-            self.predict_all(i, None);
-            self.queue.set(i, self.lists.min_time(i));
-        }
-    }
-
-    /// Current time since the start of the run.
-    pub fn time(&self) -> f64 {
-        self.origin + self.now
-    }
-
-    /// Number of disks.
-    pub fn len(&self) -> usize {
-        self.particles.len()
-    }
-
-    /// Whether there are no disks (never, for a built simulation).
-    pub fn is_empty(&self) -> bool {
-        self.particles.is_empty()
-    }
-
-    /// Disk `i` as stored: exact at its own clock `t` (see [`Simulation::state`]).
-    pub fn particle(&self, i: usize) -> &Particle {
-        &self.particles[self.slot(i)]
-    }
-
-    /// Position and velocity of disk `i` at the present, without moving it.
-    pub fn state(&self, i: usize) -> (Vec2, Vec2) {
-        let p = self.particle(i);
-        self.flight.advance(p.r, p.v, self.now - p.t)
-    }
-
-    /// The species table.
-    pub fn species(&self) -> &[Species] {
-        &self.species
-    }
-
-    /// Mass and diameter of disk `i`.
-    pub fn species_of(&self, i: usize) -> Species {
-        self.species[self.particle(i).species as usize]
-    }
-
-    /// Box lengths.
-    pub fn box_size(&self) -> [f64; 2] {
-        self.l
-    }
-
-    /// The four sides.
-    pub fn walls(&self) -> Walls {
-        self.walls
-    }
-
-    /// The law of flight.
-    pub fn flight(&self) -> F {
-        self.flight
-    }
-
-    /// Counts of executed and stale events.
-    pub fn counters(&self) -> Counters {
-        self.counters
-    }
-
-    /// The smallest separation, in units of the contact distance, at which two hard cores have
-    /// collided so far (1 up to round-off; see [`Counters::overlapped`]).
-    pub fn closest_contact(&self) -> f64 {
-        self.closest_contact2.sqrt()
-    }
-
-    /// Σ r_ij · Δp_i over all collisions so far: the collisional virial (notes §1.3, eq 3), from
-    /// which p A = N k_B T + virial / (d τ).
-    pub fn virial(&self) -> f64 {
-        self.virial
-    }
-
-    /// What each wall gave the gas so far, indexed by [`Side`].
-    pub fn wall_tally(&self) -> [WallTally; 4] {
-        self.tally
-    }
-
-    /// The algorithm cells (their lists name storage slots, not disk indices).
-    pub fn cells(&self) -> &Cells {
-        &self.cells
-    }
-
-    /// Total kinetic energy at the present.
-    pub fn kinetic_energy(&self) -> f64 {
-        (0..self.len())
-            .map(|i| 0.5 * self.species_of(i).mass * self.state(i).1.norm2())
-            .sum()
-    }
-
-    /// Potential energy at the present: in the gravity field, Σ m g y, plus that of the stepped pair
-    /// potentials.
-    pub fn potential_energy(&self) -> f64 {
-        let g = self.flight.g();
-        let gravity: f64 = (0..self.len())
-            .map(|i| self.species_of(i).mass * g * self.state(i).0.y)
-            .sum();
-        gravity + self.well_energy
-    }
-
-    /// Potential energy of the stepped pair potentials alone (kept up to date at every step).
-    pub fn well_energy(&self) -> f64 {
-        self.well_energy
-    }
-
-    /// The stepped potential energy recomputed from the positions: every pair within range.
-    pub fn stepped_energy(&self) -> f64 {
-        self.well_energy_shares().iter().sum()
-    }
-
-    /// Each disk's share of the stepped potential energy: half of every pair energy it takes part in
-    /// (they sum to [`well_energy`](Self::well_energy)), at the present.
-    pub fn well_energy_shares(&self) -> Vec<f64> {
-        let ns = self.species.len();
-        let mut shares = vec![0.0; self.len()];
-        if self.steps.is_empty() {
-            return shares;
-        }
-        self.for_each_close_pair(|i, k, r| {
-            let pair = self.particle(i).species as usize * ns + self.particle(k).species as usize;
-            if let Some(st) = &self.steps[pair] {
-                let u = st.energy_of(r, self.state(i).1 - self.state(k).1);
-                shares[i] += 0.5 * u;
-                shares[k] += 0.5 * u;
-            }
-        });
-        shares
-    }
-
-    /// Calls `f(i, k, r_i − r_k)` for every pair of disks i < k in neighbouring cells, at the
-    /// present.
-    fn for_each_close_pair(&self, mut f: impl FnMut(usize, usize, Vec2)) {
-        for i in 0..self.len() {
-            let (ri, _) = self.state(i);
-            let c = self.particle(i).cell;
-            let (xs, ys) = (
-                self.cells.line_through(0, c[0]),
-                self.cells.line_through(1, c[1]),
-            );
-            for &y in ys.steps() {
-                for &x in xs.steps() {
-                    let nb = self.cells.neighbour(x, y);
-                    self.cells.for_each_in(nb.cell, |slot| {
-                        let k = self.id(slot);
-                        if k > i {
-                            f(i, k, ri - self.state(k).0 - nb.shift);
-                        }
-                    });
-                }
-            }
-        }
-    }
-
-    /// Total momentum at the present.
-    pub fn momentum(&self) -> Vec2 {
-        (0..self.len()).fold(Vec2::ZERO, |acc, i| {
-            acc + self.species_of(i).mass * self.state(i).1
-        })
-    }
-
-    /// Kinetic temperature 2K/(d N) (notes eq 26, d = 2, k_B = 1).
-    pub fn temperature(&self) -> f64 {
-        self.kinetic_energy() / self.len() as f64
-    }
-
-    /// Smallest pair distance over the hard-core contact distance, at the present (≥ 1 unless cores
-    /// overlap; pairs without a core are left out).
-    pub fn min_contact_ratio(&self) -> f64 {
-        let ns = self.species.len();
-        let mut best = f64::INFINITY;
-        self.for_each_close_pair(|i, k, r| {
-            let pair = self.particle(i).species as usize * ns + self.particle(k).species as usize;
-            let sigma = self.contact[pair];
-            if sigma > 0.0 {
-                best = best.min(r.norm() / sigma);
-            }
-        });
-        best
-    }
-
-    /// A hash of the exact state at the present: every disk's position and velocity (in index
-    /// order), the collisional virial and the clock, as bits (FNV-1a over the 64-bit words, a hash
-    /// that no library update can change). Two runs with the same fingerprint are the same run to
-    /// the last bit; an optimisation that leaves the dynamics alone leaves it unchanged.
-    pub fn fingerprint(&self) -> u64 {
-        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-        let mut eat = |x: f64| h = (h ^ x.to_bits()).wrapping_mul(0x0100_0000_01b3);
-        for i in 0..self.len() {
-            let (r, v) = self.state(i);
-            [r.x, r.y, v.x, v.y].into_iter().for_each(&mut eat);
-        }
-        eat(self.virial);
-        eat(self.time());
-        h
-    }
-
-    /// Bytes of memory held per disk by the engine's arrays and lists.
-    pub fn bytes_per_particle(&self) -> f64 {
-        // particles, the cells' two link arrays, and the slot tables
-        let fixed = std::mem::size_of::<Particle>() + 8 + 8;
-        let heap = self.lists.heap_bytes() + self.queue.heap_bytes() + 4 * self.cells.len();
-        heap as f64 / self.len() as f64 + fixed as f64
     }
 }
