@@ -116,7 +116,18 @@ fn product_files() -> Vec<PathBuf> {
 /// The first piece of development history in `text`, if any: a processor's name, the date of a
 /// run (YYYY-MM-DD) or a numbered step ("step 12").
 fn history(text: &str) -> Option<String> {
-    let lower = text.to_lowercase();
+    // lines joined, without the comment markers, so that "step" at a line's end and its number at
+    // the next one's start are read together
+    let lower = text
+        .lines()
+        .map(|l| {
+            l.trim_start()
+                .trim_start_matches(['/', '!', '#', '*'])
+                .trim()
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+        .to_lowercase();
     for name in [
         "xeon", "epyc", "intel ", "amd ", "zen 1", "zen 3", "zen 4", "zen1", "zen4",
     ] {
@@ -153,6 +164,7 @@ fn the_history_detector_sees_machines_dates_and_steps() {
     assert!(history("since step 13 of the diary").is_some());
     assert!(history("the second box of Fig. 2, in steps of 10⁻³").is_none());
     assert!(history("Fig. 2, steps 1–5").is_none());
+    assert!(history("the sweep of step\n/// 11 in the diary").is_some());
 }
 
 #[test]
