@@ -1,0 +1,230 @@
+//! `conduction`: heat conduction across a gas of hard disks at rest under gravity (notes §4, Figs 8–11).
+//!
+//! N unit disks in a square box of side L = √(πN/(4ρ̄_A)); thermal slip floor at T_b = 1 and ceiling at
+//! T_t = T_b − ΔT (C_t = ΔT/T_b, eq 86); specular sides; gravity g = Fr ΔT/L along −z (Fr of eq 94;
+//! Fr ≈ H(ρ̄_A) keeps the density nearly flat). The gas starts at rest at T_b, relaxes, and is measured on
+//! an M × M observation mesh in blocks, over several independent initial conditions run in parallel:
+//!
+//! - the row profiles of ρ_A, T, p and the equation-of-state ratio p/(n H T) (Fig. 8), beside the
+//!   hydrostatic Navier–Stokes profiles of §4.4 ([`engine::hydrostatics`]);
+//! - the heat flux through the bulk (every interior mesh line) and through both walls;
+//! - the fluid temperatures T*_b, T*_t at the walls (the bulk profile extrapolated), ΔT*/ΔT against the
+//!   notes' 0.85 and against the wall-jump estimate of eq 89 (corrected, see the book);
+//! - k_sim = q L/ΔT* (eq 87) against k_theo, Enskog's k (eq 67) over the rows in series (eq 88).
+//!
+//! Times are in units of the slowest thermal relaxation time τ = L²/(π²κ), κ = k/(n c_p) (the book
+//! derives it and resolves the notes' footnote); the relaxation curve measures it. `--sweep` runs the
+//! studies of Figs 9–11 (ratio against C_t*, ρ̄_A and N).
+
+use chapters::checkpoint::{self, Resumable, Session};
+use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
+use chapters::output::{Headline, Summary, read_table, write_csv};
+use chapters::plot::{Chart, Figure, Panels, Series};
+use chapters::stationary::{collisions_in, measure_block, over, thermal_relaxation_time};
+use chapters::{exit_on_input_error, parse_args};
+use clap::{Parser, ValueEnum};
+use engine::hydrostatics::{Column, Profiles};
+use engine::mesh::{Block, Mesh};
+use engine::stats::{line_fit, mean_stderr};
+use engine::{Counters, Flight, Free, Gravity, InputError, Scene, Side, Simulation, Wall, Walls};
+use engine::{init, theory};
+use rand::SeedableRng;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+mod analysis;
+mod report;
+mod study;
+mod sweep;
+mod system;
+use analysis::*;
+use report::*;
+use study::*;
+use sweep::*;
+use system::*;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum Sweep {
+    /// k_sim/k_theo against C_t* (Fig. 9).
+    Ct,
+    /// Against the mean density, with Fr = H(ρ̄_A) (Fig. 10).
+    Density,
+    /// Against the number of disks (Fig. 11).
+    N,
+}
+
+#[derive(Parser, Debug)]
+#[command(
+    about = "Heat conduction in a gas of hard disks under gravity: Figs 8–11 of the notes (§4)",
+    allow_negative_numbers = true
+)]
+struct Args {
+    /// Number of disks.
+    #[arg(long, default_value_t = 1521)]
+    n: usize,
+    /// Mean area density ρ̄_A = πNσ²/(4 L_X L_Z).
+    #[arg(long, default_value_t = 0.2)]
+    density: f64,
+    /// Froude number Fr = m g L_Z/(k_B ΔT) (eq 94); 0 turns gravity off.
+    #[arg(long, default_value_t = 1.56)]
+    fr: f64,
+    /// Reduced temperature difference C_t = ΔT/T_b (eq 86), 0 < C_t < 1.
+    #[arg(long, default_value_t = 0.5)]
+    ct: f64,
+    /// The floor and the ceiling: thermal slip walls (the notes' §4), or non-slip ones, which
+    /// thermalise the tangential velocity too.
+    #[arg(long, value_enum, default_value_t = Floors::Slip)]
+    walls: Floors,
+    /// Observation mesh cells per side.
+    #[arg(long, default_value_t = 15)]
+    mesh: usize,
+    /// Relaxation, in units of the thermal relaxation time τ = L²/(π²κ).
+    #[arg(long, default_value_t = 10.0)]
+    relax: f64,
+    /// Measurement per initial condition, in units of τ.
+    #[arg(long, default_value_t = 30.0)]
+    measure: f64,
+    /// Collisions measured per initial condition (overrides --measure).
+    #[arg(long)]
+    collisions: Option<u64>,
+    /// Independent initial conditions (run in parallel).
+    #[arg(long, default_value_t = 4)]
+    runs: usize,
+    /// Blocks per initial condition, for the error bars.
+    #[arg(long, default_value_t = 10)]
+    blocks: usize,
+    /// Read --fr as Fr* = m g L_Z/(k_B ΔT*), on the bulk temperature difference (the notes' Figs 9–10):
+    /// a short pilot run measures ΔT*/ΔT and sets g. The density sweep always holds Fr* = H(ρ̄_A).
+    #[arg(long)]
+    fr_star: bool,
+    #[command(flatten)]
+    saving: checkpoint::Flags,
+    /// A study of the conductivity ratio instead of one state.
+    #[arg(long, value_enum)]
+    sweep: Option<Sweep>,
+    /// The values the sweep visits (comma separated) [default: C_t 0.1 … 0.9; ρ̄_A 0.1 … 0.5;
+    /// N 100, 300, 900, 1521, 2500].
+    #[arg(long, value_delimiter = ',')]
+    values: Vec<f64>,
+    /// With --sweep: merge the output folders of sweeps (each a sweep.csv, for example one-value
+    /// sweeps run by workflows/conduction-series) into one table and chart instead of running.
+    #[arg(long, value_delimiter = ',', num_args = 1..)]
+    merge: Vec<PathBuf>,
+    /// Seed of the first initial condition (the others follow it).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "out/conduction")]
+    out: PathBuf,
+    /// A reduced run that finishes in seconds.
+    #[arg(long)]
+    quick: bool,
+}
+
+const PROGRAM: &str = "conduction";
+
+/// Flags that describe the run itself, which a resumed run takes from its checkpoint.
+const FIXED_BY_CHECKPOINT: [&str; 13] = [
+    "n", "density", "fr", "ct", "walls", "mesh", "relax", "measure", "runs", "blocks", "seed",
+    "quick", "fr_star",
+];
+
+fn check(args: &Args, state: &State) -> Result<(), InputError> {
+    if args.sweep.is_some() && (args.saving.checkpoint.is_some() || args.saving.resume.is_some()) {
+        return Err(InputError::Contradiction(
+            "checkpoint/resume: a --sweep runs many states; checkpoint single states".into(),
+        ));
+    }
+    checkpoint::refuse_fixed_flags::<Args>(
+        args.saving.resume.is_some(),
+        &FIXED_BY_CHECKPOINT,
+        "--collisions, --out and --checkpoint",
+    )?;
+    state.check()?;
+    if !(4..=200).contains(&args.mesh) {
+        return Err(InputError::range(
+            "mesh",
+            args.mesh,
+            "4 … 200 cells per side",
+        ));
+    }
+    if !(1..=256).contains(&args.runs) {
+        return Err(InputError::range("runs", args.runs, "1 … 256"));
+    }
+    if !(4..=1000).contains(&args.blocks) {
+        return Err(InputError::range("blocks", args.blocks, "4 … 1000"));
+    }
+    for (name, x) in [("relax", args.relax), ("measure", args.measure)] {
+        if !(0.0..=1e4).contains(&x) || (name == "measure" && x == 0.0) {
+            return Err(InputError::range(name, x, "0 < x ≤ 10000 relaxation times"));
+        }
+    }
+    if args.collisions == Some(0) {
+        return Err(InputError::range("collisions", 0, "≥ 1"));
+    }
+    // the mesh must leave at least a disk's width per row
+    if state.side() / (args.mesh as f64) < 1.0 {
+        return Err(InputError::range(
+            "mesh",
+            args.mesh,
+            format!("≤ {} cells per side for this box", state.side().floor()),
+        ));
+    }
+    Ok(())
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Args = parse_args();
+    let base = State {
+        n: if args.quick { args.n.min(400) } else { args.n },
+        density: args.density,
+        fr: args.fr,
+        ct: args.ct,
+        walls: args.walls,
+    };
+    exit_on_input_error(check(&args, &base));
+    let fr_star = args.fr_star || args.sweep == Some(Sweep::Density);
+    let settle = |s: State| {
+        if fr_star {
+            with_fr_star(s, &args, args.seed)
+        } else {
+            s
+        }
+    };
+    if !args.merge.is_empty() {
+        let sweep = exit_on_input_error(args.sweep.ok_or_else(|| {
+            InputError::Contradiction(
+                "--merge needs --sweep ct|density|n, the series the folders hold".into(),
+            )
+        }));
+        return merge(sweep, &args.merge, &args.out);
+    }
+    match args.sweep {
+        None => {
+            let (o, plan) = checkpointed_study(base, &args);
+            write_state(&o, plan, &args)
+        }
+        Some(sweep) => {
+            let mut states = exit_on_input_error(sweep_states(sweep, base, &args.values));
+            if args.quick {
+                for s in &mut states {
+                    s.n = s.n.min(400);
+                }
+            }
+            for s in &states {
+                exit_on_input_error(check(&args, s));
+            }
+            let outcomes: Vec<Outcome> = states
+                .iter()
+                .map(|&s| {
+                    let s = settle(s);
+                    study(s, plan_for(&s, &args), &args, args.seed)
+                })
+                .collect();
+            write_sweep(sweep, &outcomes, &args, plan_for(&states[0], &args))
+        }
+    }
+}

@@ -1,0 +1,126 @@
+//! A study: the independent initial conditions of one state run in parallel, checkpointed, and the
+//! states of a sweep.
+use super::*;
+
+/// Runs `runs` independent initial conditions of `state` in parallel.
+/// One state, its initial conditions advanced under a checkpoint session: new, or resumed from
+/// `--resume` and measured up to `--collisions` per initial condition in blocks of the saved size.
+pub(crate) fn checkpointed_study(base: State, args: &Args) -> (Outcome, Plan) {
+    let session = Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out);
+    let ((state, mut plan), mut runs): ((State, Plan), Vec<Initial>) = match &args.saving.resume {
+        Some(file) => exit_on_input_error(session.resume(file)),
+        None => {
+            let state = if args.fr_star {
+                with_fr_star(base, args, args.seed)
+            } else {
+                base
+            };
+            let plan = plan_for(&state, args);
+            let runs = (0..args.runs as u64)
+                .map(|k| Initial::new(&state, plan, args.mesh, args.seed + k))
+                .collect();
+            ((state, plan), runs)
+        }
+    };
+    if let (Some(_), Some(c)) = (&args.saving.resume, args.collisions) {
+        let blocks = (c / plan.per_block) as usize;
+        if blocks < plan.blocks {
+            exit_on_input_error::<(), _>(Err(InputError::range(
+                "collisions",
+                c,
+                format!(
+                    "≥ {} (the saved plan measures {} blocks of {})",
+                    plan.blocks as u64 * plan.per_block,
+                    plan.blocks,
+                    plan.per_block
+                ),
+            )));
+        }
+        plan.blocks = blocks;
+        for r in &mut runs {
+            r.measure_blocks(blocks);
+        }
+    }
+    let runs = exit_on_input_error(session.run(&(state, plan), runs));
+    (
+        Outcome::new(state, runs.into_iter().map(Initial::finish).collect()),
+        plan,
+    )
+}
+
+pub(crate) fn study(state: State, plan: Plan, args: &Args, seed: u64) -> Outcome {
+    let runs = (0..args.runs as u64)
+        .into_par_iter()
+        .map(|k| run(&state, plan, args.mesh, seed + k))
+        .collect();
+    Outcome::new(state, runs)
+}
+
+/// The state whose Fr* = g L/ΔT* is `state.fr`: a pilot run of one initial condition (5 τ of
+/// relaxation, 5 τ measured) gives ΔT*/ΔT at the requested g, and Fr = Fr* ΔT*/ΔT.
+pub(crate) fn with_fr_star(state: State, args: &Args, seed: u64) -> State {
+    let pilot = Plan {
+        relax: state.collisions_in(5.0 * state.tau()),
+        blocks: 4,
+        per_block: state.collisions_in(1.25 * state.tau()),
+    };
+    let o = Outcome::new(state, vec![run(&state, pilot, args.mesh, seed + 1_000_000)]);
+    State {
+        fr: state.fr * o.dt_ratio().0,
+        ..state
+    }
+}
+
+pub(crate) fn plan_for(state: &State, args: &Args) -> Plan {
+    let tau = state.tau();
+    let (relax, measure) = if args.quick {
+        (args.relax.min(5.0), args.measure.min(20.0))
+    } else {
+        (args.relax, args.measure)
+    };
+    let total = args
+        .collisions
+        .unwrap_or_else(|| state.collisions_in(measure * tau));
+    Plan {
+        relax: state.collisions_in(relax * tau),
+        blocks: args.blocks,
+        per_block: total.div_ceil(args.blocks as u64).max(1),
+    }
+}
+
+/// The states a sweep visits.
+pub(crate) fn sweep_states(
+    sweep: Sweep,
+    base: State,
+    values: &[f64],
+) -> Result<Vec<State>, InputError> {
+    let defaults: Vec<f64> = match sweep {
+        Sweep::Ct => (1..=9).map(|k| k as f64 / 10.0).collect(),
+        Sweep::Density => vec![0.1, 0.2, 0.3, 0.4, 0.5],
+        Sweep::N => vec![100.0, 300.0, 900.0, 1521.0, 2500.0],
+    };
+    let values = if values.is_empty() { &defaults } else { values };
+    values
+        .iter()
+        .map(|&x| {
+            let s = match sweep {
+                Sweep::Ct => State { ct: x, ..base },
+                Sweep::Density => State {
+                    density: x,
+                    fr: theory::henderson_z(x),
+                    ..base
+                },
+                Sweep::N => {
+                    if !(x >= 2.0 && x.fract() == 0.0) {
+                        return Err(InputError::range("values", x, "whole numbers of disks ≥ 2"));
+                    }
+                    State {
+                        n: x as usize,
+                        ..base
+                    }
+                }
+            };
+            s.check().map(|_| s)
+        })
+        .collect()
+}
