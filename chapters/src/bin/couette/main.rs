@@ -1,0 +1,244 @@
+//! `couette`: plane Couette flow of a dilute gas of hard disks against Grad's theory (notes §§6–7,
+//! eqs 97–117, Figs 13–16).
+//!
+//! The system of §6.1: an L × L box, periodic along x, between thermal non-slip walls at
+//! y = ±L/2 sliding with ±v₀ at T₀ = 1 (engine [`Wall::MovingThermal`]), ρ_A = 0.01. The gas shears,
+//! heats up in the middle and sends heat to the walls, with a heat flux along the flow as well. Each
+//! state relaxes for `--relax` thermal relaxation times, then is measured on the observation mesh in
+//! blocks, over `--runs` independent initial conditions in parallel (error bars from blocks).
+//!
+//! Measured against Grad's closed solution of §6.4 (engine::grad_couette) as the notes' §7 does:
+//! the uniform stresses P_xy and P_yy give the strain γ* (eq 110) and K (eq 114); a least-squares fit
+//! of eq 113 (corrected) to T(y) gives T_max; then T'(y), q_y (eq 115), q_x (eq 111) and p (eq 97)
+//! are the theory's profiles beside the measured ones, and γ(y) = τ v_x' (eq 98) is measured row by
+//! row. `--sweep` adds the notes' v₀ series 0.25 … 128 for the non-linear law ξ(γ) against Newton's.
+
+use chapters::checkpoint::{self, CheckpointError, Session};
+use chapters::fields::write_profile;
+use chapters::output::{Headline, Summary, read_summary, read_table, write_csv};
+use chapters::plot::{Chart, Figure, Series};
+use chapters::stationary::{
+    MeshRun, Stage, check_schedule, collisions_in, over, thermal_relaxation_time,
+};
+use chapters::{exit_on_input_error, parse_args};
+use clap::Parser;
+use engine::Fields;
+use engine::grad_couette::{self as grad, TemperatureProfile};
+use engine::mesh::Block;
+use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
+use rand::SeedableRng;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+mod analysis;
+mod report;
+mod sweep;
+mod system;
+use analysis::*;
+use report::*;
+use sweep::*;
+use system::*;
+
+#[derive(Parser, Debug)]
+#[command(
+    about = "Plane Couette flow of a dilute hard-disk gas against Grad's theory (notes §§6–7)",
+    allow_negative_numbers = true
+)]
+struct Args {
+    /// Number of disks; several, comma-separated, run each (the first is the main system).
+    #[arg(long, value_delimiter = ',', default_value = "7680")]
+    n: Vec<usize>,
+    /// Area density ρ_A.
+    #[arg(long, default_value_t = 0.01)]
+    density: f64,
+    /// Speed of the walls, ±v₀ (in units of √(k_BT₀/m)).
+    #[arg(long, default_value_t = 1.4)]
+    v0: f64,
+    /// Also run the notes' series v₀ = 0.25, 0.5, …, 128 (§6.1) at every N.
+    #[arg(long)]
+    sweep: bool,
+    /// Run every N after the first at the ε (eq 108) of the first, v₀ scaled by √(N/N₁), as the
+    /// notes compare their two systems "with about the same strain" (Figs 14, 16).
+    #[arg(long)]
+    same_strain: bool,
+    /// Mesh cells per side [default: 20 for N = 7680, 23 for N = 2539 as in §7, else about 19 disks
+    /// per cell].
+    #[arg(long)]
+    mesh: Option<usize>,
+    /// Relaxation, in thermal relaxation times τ = L²/(π²κ) at T₀.
+    #[arg(long, default_value_t = 20.0)]
+    relax: f64,
+    /// Measurement per initial condition, in τ.
+    #[arg(long, default_value_t = 200.0)]
+    measure: f64,
+    /// Collisions measured per initial condition (overrides --measure).
+    #[arg(long)]
+    collisions: Option<u64>,
+    /// Independent initial conditions per state (run in parallel).
+    #[arg(long, default_value_t = 2)]
+    runs: usize,
+    /// Blocks per initial condition, for the error bars.
+    #[arg(long, default_value_t = 20)]
+    blocks: usize,
+    /// Seed of the first initial condition (the others follow it).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "out/couette")]
+    out: PathBuf,
+    /// A reduced run that finishes in seconds.
+    #[arg(long)]
+    quick: bool,
+    /// Merge the output folders of single runs into sweep.csv and the ξ(γ) chart instead of
+    /// running (comma separated; the workflow in workflows/couette-sweep does this).
+    #[arg(long, value_delimiter = ',', num_args = 1..)]
+    merge: Vec<PathBuf>,
+    #[command(flatten)]
+    saving: checkpoint::Flags,
+}
+
+fn check(args: &Args) -> Result<(), InputError> {
+    if args.n.is_empty() || args.n.len() > 8 {
+        return Err(InputError::range("n", args.n.len(), "1 … 8 values"));
+    }
+    check_schedule(
+        args.runs,
+        args.blocks,
+        args.relax,
+        args.measure,
+        args.collisions,
+    )
+}
+
+const PROGRAM: &str = "couette";
+
+/// Flags that describe the runs, which a resumed computation takes from its checkpoint.
+const FIXED_BY_CHECKPOINT: [&str; 13] = [
+    "n",
+    "density",
+    "v0",
+    "sweep",
+    "same_strain",
+    "mesh",
+    "relax",
+    "measure",
+    "collisions",
+    "runs",
+    "blocks",
+    "seed",
+    "quick",
+];
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Args = parse_args();
+    if !args.merge.is_empty() {
+        return merge(&args.merge, &args.out);
+    }
+    exit_on_input_error(check(&args));
+    let (session, saved) =
+        args.saving
+            .start::<Args, Progress, MeshRun>(PROGRAM, &args.out, &FIXED_BY_CHECKPOINT);
+    let (progress, pending) = match saved {
+        Some((p, runs)) => (p, Some(runs)),
+        None => (new_progress(&args), None),
+    };
+    let clock = Instant::now();
+    let progress = exit_on_input_error(progress.finish(&session, pending));
+    let wall = clock.elapsed().as_secs_f64();
+    let plans = progress.plans.clone();
+    let analyses: Vec<Analysis> = progress
+        .channels
+        .iter()
+        .zip(progress.done)
+        .map(|(&c, stage)| Analysis::new(c, stage))
+        .collect();
+    let main = &analyses[0];
+    let c = main.channel;
+    let mut summary = Summary::default();
+    summary.input("n", c.n);
+    summary.input(
+        "all_n",
+        progress.channels.iter().map(|c| c.n).collect::<Vec<_>>(),
+    );
+    summary.input("density", c.density);
+    summary.input("v0", c.v0);
+    summary.input("t0", T0);
+    summary.input("sweep", progress.sweep);
+    summary.input("same_strain", progress.same_strain);
+    summary.input("mesh", c.mesh);
+    summary.input("relax_tau", args.relax);
+    summary.input("measure_tau", args.measure);
+    summary.input("runs", progress.runs);
+    summary.input("blocks", plans[0].blocks);
+    summary.input("seed", progress.seed);
+    summary.input("quick", args.quick);
+    summary.input("side", c.side());
+    summary.input("mean_free_path", c.mean_free_path());
+    summary.input("epsilon", c.epsilon());
+    let total = analyses
+        .iter()
+        .fold(Counters::default(), |s, a| s + a.stage.counters);
+    let cpu: f64 = analyses.iter().map(|a| a.stage.seconds).sum();
+    summary.run("collisions", total.collisions);
+    summary.run("wall_hits", total.wall_hits);
+    summary.run("cell_crossings", total.crossings);
+    summary.run("wall_seconds", wall);
+    summary.run("cpu_seconds", cpu);
+    summary.run("collisions_per_second", total.collisions as f64 / cpu);
+    summary.run("state_collisions", main.stage.counters.collisions);
+    summary.run("collisions_per_block", plans[0].per_block);
+    summary.run("relaxation_collisions", plans[0].relax);
+    summary.run("tau", c.tau());
+    summary.run(
+        "note",
+        "counts and seconds cover every state and initial condition, relaxation included; rates per core",
+    );
+    summarize(&mut summary, main);
+    for (k, a) in analyses.iter().enumerate() {
+        let dir = if k == 0 {
+            args.out.clone()
+        } else {
+            args.out
+                .join(format!("n{}-v0-{}", a.channel.n, a.channel.v0))
+        };
+        // the other systems at this state's wall speed, or at its strain with --same-strain
+        let others: Vec<&Analysis> = analyses
+            .iter()
+            .filter(|o| o.channel.n != a.channel.n)
+            .filter(|o| {
+                o.channel.v0 == a.channel.v0
+                    || (o.channel.epsilon() / a.channel.epsilon() - 1.0).abs() < 1e-9
+            })
+            .collect();
+        write_state(a, &others, &dir)?;
+        println!(
+            "N = {:5}, v₀ = {:6}: ε = {:.4}, γ* = {:.5} ± {:.5} (eq 110), bulk γ = {:.5} ± {:.5}, ξ = {:.5} ± {:.5}, P_xy = {:.4e}, P_yy = {:.4e}, T_max = {}",
+            a.channel.n,
+            a.channel.v0,
+            a.channel.epsilon(),
+            a.gamma_theory.0,
+            a.gamma_theory.1,
+            a.gamma_bulk.0,
+            a.gamma_bulk.1,
+            a.xi.0,
+            a.xi.1,
+            a.p_xy.0,
+            a.p_yy.0,
+            a.theory
+                .map_or("— (beyond eq 110)".into(), |p| format!("{:.4}", p.t_max)),
+        );
+    }
+    if analyses.len() > 1 {
+        write_sweep(analyses.iter().map(sweep_row).collect(), &args.out)?;
+    }
+    let path = summary.write(&args.out)?;
+    println!(
+        "{} collisions in {:.1} s ({:.2e} per CPU second); wrote {} and profiles.csv, plots",
+        total.collisions,
+        wall,
+        total.collisions as f64 / cpu,
+        path.display()
+    );
+    Ok(())
+}

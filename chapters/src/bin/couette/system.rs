@@ -1,0 +1,216 @@
+//! The channel of §6.1: its parameters, the scene it builds, and the run that relaxes it and
+//! measures it in blocks, resumable from a checkpoint.
+use super::*;
+
+/// Temperature of the walls.
+pub(crate) const T0: f64 = 1.0;
+
+/// One channel: N disks at area density ρ_A between walls at ±v₀.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub(crate) struct Channel {
+    pub(crate) n: usize,
+    pub(crate) density: f64,
+    pub(crate) v0: f64,
+    pub(crate) mesh: usize,
+}
+
+impl Channel {
+    pub(crate) fn new(
+        n: usize,
+        density: f64,
+        v0: f64,
+        mesh: Option<usize>,
+    ) -> Result<Self, InputError> {
+        if !(16..=1_000_000).contains(&n) {
+            return Err(InputError::range("n", n, "16 … 1000000"));
+        }
+        if !(density > 0.0 && density <= 0.1) {
+            return Err(InputError::range(
+                "density",
+                density,
+                "0 < ρ_A ≤ 0.1 (a dilute gas, where Grad's theory applies)",
+            ));
+        }
+        if !(v0 > 0.0 && v0 <= 1000.0) {
+            return Err(InputError::range("v0", v0, "0 < v₀ ≤ 1000"));
+        }
+        let mesh = mesh.unwrap_or(match n {
+            7680 => 20,
+            2539 => 23,
+            _ => ((n as f64 / 19.2).sqrt().round() as usize).max(4),
+        });
+        if !(4..=200).contains(&mesh) {
+            return Err(InputError::range("mesh", mesh, "4 … 200 cells per side"));
+        }
+        Ok(Channel {
+            n,
+            density,
+            v0,
+            mesh,
+        })
+    }
+    pub(crate) fn side(&self) -> f64 {
+        init::square_box_side(self.n, self.density, 1.0)
+    }
+    pub(crate) fn mean_free_path(&self) -> f64 {
+        theory::mean_free_path(self.density, theory::chi_henderson(self.density), 1.0)
+    }
+    /// ε = (v₀/2)√(m/(ρ_A T₀ N)) (eq 108): the strain of a uniform shear without slip.
+    pub(crate) fn epsilon(&self) -> f64 {
+        0.5 * self.v0 / (self.density * T0 * self.n as f64).sqrt()
+    }
+    pub(crate) fn tau(&self) -> f64 {
+        thermal_relaxation_time(self.side(), self.density, T0)
+    }
+    pub(crate) fn collisions_in(&self, time: f64) -> u64 {
+        collisions_in(self.n, self.density, T0, time)
+    }
+    pub(crate) fn scene(&self) -> Scene {
+        let wall = |velocity| Wall::MovingThermal {
+            temperature: T0,
+            velocity,
+        };
+        let l = self.side();
+        let mut scene = Scene::new(
+            l,
+            l,
+            Walls::new(
+                Wall::Periodic,
+                Wall::Periodic,
+                wall(-self.v0),
+                wall(self.v0),
+            ),
+        );
+        // algorithm cells holding about one disk each, as in the thermal-slip scene
+        let n = self.n as f64 / (l * l);
+        scene.cell_side = Some((1.0 / n.sqrt()).max(1.0));
+        scene
+    }
+
+    /// One initial condition: disks at random, Maxwellian at T₀ about the linear shear profile.
+    pub(crate) fn run(&self, plan: Plan, seed: u64) -> MeshRun {
+        let clock = Instant::now();
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+        let l = self.side();
+        let r = exit_on_input_error(init::positions(
+            self.n,
+            [l, l],
+            [true, false],
+            1.0,
+            init::Placement::Random,
+            &mut rng,
+        ));
+        let mut disks = init::disks_of_one_species(&r, 1.0, T0, &mut rng);
+        for d in &mut disks {
+            d.v.x += self.v0 * (2.0 * d.r.y / l - 1.0);
+        }
+        let sim = exit_on_input_error(Simulation::new(&self.scene(), &disks, Free, seed));
+        MeshRun::new(
+            sim,
+            plan.relax,
+            self.mesh,
+            plan.blocks,
+            plan.per_block,
+            clock.elapsed().as_secs_f64(),
+        )
+    }
+}
+
+/// How long a state runs, in collisions.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub(crate) struct Plan {
+    pub(crate) relax: u64,
+    pub(crate) blocks: usize,
+    pub(crate) per_block: u64,
+}
+
+/// The whole computation: the channels, their plans, and the states finished so far. A checkpoint
+/// saves it with the current state's runs.
+#[derive(Serialize, Deserialize)]
+pub(crate) struct Progress {
+    pub(crate) channels: Vec<Channel>,
+    pub(crate) sweep: bool,
+    pub(crate) same_strain: bool,
+    pub(crate) plans: Vec<Plan>,
+    pub(crate) runs: usize,
+    pub(crate) seed: u64,
+    pub(crate) done: Vec<Stage>,
+}
+
+impl Progress {
+    pub(crate) fn finish(
+        mut self,
+        session: &Session,
+        mut pending: Option<Vec<MeshRun>>,
+    ) -> Result<Self, CheckpointError> {
+        while self.done.len() < self.channels.len() {
+            let k = self.done.len();
+            let (channel, plan) = (self.channels[k], self.plans[k]);
+            let seed = self.seed + 1000 * k as u64;
+            let runs = pending.take().unwrap_or_else(|| {
+                (0..self.runs as u64)
+                    .map(|r| channel.run(plan, seed + r))
+                    .collect()
+            });
+            let runs = session.run(&self, runs)?;
+            self.done.push(Stage::pool(&runs));
+        }
+        Ok(self)
+    }
+}
+
+pub(crate) fn plan_for(channel: &Channel, args: &Args) -> Plan {
+    let tau = channel.tau();
+    let (relax, measure) = if args.quick {
+        (args.relax.min(2.0), args.measure.min(4.0))
+    } else {
+        (args.relax, args.measure)
+    };
+    let total = args
+        .collisions
+        .unwrap_or_else(|| channel.collisions_in(measure * tau));
+    Plan {
+        relax: channel.collisions_in(relax * tau),
+        blocks: args.blocks,
+        per_block: total.div_ceil(args.blocks as u64).max(1),
+    }
+}
+
+/// The notes' γ* for N = 7680, v₀ = 1.4 (§7): 0.0669 ± 0.0004.
+pub(crate) fn notes_gamma(c: &Channel) -> Option<f64> {
+    (c.n == 7680 && (c.v0 - 1.4).abs() < 1e-12 && (c.density - 0.01).abs() < 1e-12)
+        .then_some(0.0669)
+}
+
+pub(crate) fn new_progress(args: &Args) -> Progress {
+    let mut v0s = vec![args.v0];
+    if args.sweep {
+        v0s.extend(SWEEP.iter().filter(|&&v| v != args.v0));
+    }
+    let mut channels = Vec::new();
+    for &n in &args.n {
+        // ε (eq 108) goes as v₀/√N
+        let scale = if args.same_strain {
+            (n as f64 / args.n[0] as f64).sqrt()
+        } else {
+            1.0
+        };
+        for &v0 in &v0s {
+            channels.push(exit_on_input_error(Channel::new(
+                n,
+                args.density,
+                scale * v0,
+                args.mesh,
+            )));
+        }
+    }
+    Progress {
+        plans: channels.iter().map(|c| plan_for(c, args)).collect(),
+        channels,
+        sweep: args.sweep,
+        same_strain: args.same_strain,
+        runs: args.runs,
+        seed: args.seed,
+        done: Vec::new(),
+    }
+}
