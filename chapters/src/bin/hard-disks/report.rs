@@ -1,276 +1,8 @@
-//! `hard-disks`: hard disks at equilibrium (Problem 1.4; Fig. 4; eqs 3–5, 28–31; Table 4).
-//!
-//! A periodic square box of N unit disks at area density ρ_A, started on a triangular lattice with
-//! Maxwellian velocities at T = 1, relaxed, then measured in blocks:
-//! - the time-weighted speed histogram against the 2D Maxwell distribution (Fig. 4);
-//! - Z = pA/(N k_B T) from the collisional virial against Henderson's eq 4, χ = (Z − 1)/(2ρ_A) against
-//!   eq 5, the collision frequency and mean free path against Table 4;
-//! - the exact equilibrium identity Z − 1 = (√π/4) ν σ √(m/k_B T) between pressure and collision rate.
-//!
-//! `--sweep` measures the equation of state over ρ_A = 0.05 … 0.70 in parallel.
+//! The report of one run (Fig. 4 and Table 4) and of the sweep (the equation of state): headlines
+//! with their error bars against Henderson and Enskog, the files and the figures.
+use super::*;
 
-use chapters::checkpoint;
-use chapters::exit_on_input_error;
-use chapters::output::{Headline, Summary, write_csv};
-use chapters::plot::{Chart, Figure, Series};
-use clap::Parser;
-use engine::stats::mean_stderr;
-use engine::{
-    Counters, Free, InputError, Observer, Particle, Simulation, SpeedHistogram, Walls, init, theory,
-};
-use rand::SeedableRng;
-use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
-use std::path::PathBuf;
-use std::time::Instant;
-
-#[derive(Parser, Debug)]
-#[command(
-    about = "Hard disks at equilibrium: Fig. 4, the equation of state, Table 4 (Problem 1.4)",
-    allow_negative_numbers = true
-)]
-struct Args {
-    /// Number of disks.
-    #[arg(long, default_value_t = 24_000)]
-    n: usize,
-    /// Area density ρ_A = πNσ²/(4L²) (eq 2), 0 < ρ_A < 0.9069.
-    #[arg(long, default_value_t = 0.16)]
-    density: f64,
-    /// Collisions in the measured run (per density with --sweep) [default: 60 000 000, or 4 000 000
-    /// per density with --sweep].
-    #[arg(long)]
-    collisions: Option<u64>,
-    /// Relaxation before measuring, in collisions per disk.
-    #[arg(long, default_value_t = 20)]
-    relax: u64,
-    /// Blocks for the error bars.
-    #[arg(long, default_value_t = 20)]
-    blocks: usize,
-    /// Seed of the initial state.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/hard-disks")]
-    out: PathBuf,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
-    /// Measure the equation of state over ρ_A = 0.05 … 0.70.
-    #[arg(long)]
-    sweep: bool,
-    #[command(flatten)]
-    saving: checkpoint::Flags,
-}
-
-/// Validated parameters of one run.
-#[derive(Clone, Copy, Debug)]
-struct Params {
-    n: usize,
-    collisions: u64,
-    relax: u64,
-    blocks: usize,
-    seed: u64,
-}
-
-impl Params {
-    fn from(args: &Args) -> Result<Self, InputError> {
-        let (n, default_collisions) = match (args.quick, args.sweep) {
-            (false, false) => (args.n, 60_000_000),
-            (false, true) => (args.n, 4_000_000),
-            (true, false) => (args.n.min(2_000), 1_000_000),
-            (true, true) => (args.n.min(1_000), 200_000),
-        };
-        if n < 2 {
-            return Err(InputError::range("n", n, "n ≥ 2"));
-        }
-        if !(2..=10_000).contains(&args.blocks) {
-            return Err(InputError::range("blocks", args.blocks, "2 … 10000"));
-        }
-        let collisions = args.collisions.unwrap_or(default_collisions);
-        if collisions < args.blocks as u64 * 100 {
-            return Err(InputError::range(
-                "collisions",
-                collisions,
-                format!("≥ 100 × blocks = {}", 100 * args.blocks),
-            ));
-        }
-        if args.relax > 1_000_000 {
-            return Err(InputError::range(
-                "relax",
-                args.relax,
-                "0 … 1000000 collisions per disk",
-            ));
-        }
-        Ok(Params {
-            n,
-            collisions,
-            relax: args.relax,
-            blocks: args.blocks,
-            seed: args.seed,
-        })
-    }
-}
-
-/// What the measurement observes: the speed histogram and the time integral of the speed.
-struct Measure {
-    speeds: SpeedHistogram,
-    speed_time: f64,
-}
-
-impl Observer for Measure {
-    fn flight(&mut self, i: usize, p: &Particle, dt: f64) {
-        self.speeds.flight(i, p, dt);
-        self.speed_time += p.v.norm() * dt;
-    }
-}
-
-const SPEED_BINS: usize = 100;
-const SPEED_WIDTH: f64 = 0.05;
-
-/// Block results of one state.
-struct State {
-    n: usize,
-    density: f64,
-    temperature: f64,
-    z: Vec<f64>,
-    nu: Vec<f64>,
-    v_th: Vec<f64>,
-    speed_density: Vec<Vec<f64>>,
-    counters: Counters,
-    simulated_time: f64,
-    seconds: f64,
-    measured_collisions: u64,
-    bytes_per_particle: f64,
-    closest_contact: f64,
-}
-
-/// A run of one state between blocks: the simulation and what the blocks so far measured. This is
-/// what `--checkpoint` saves and `--resume` continues.
-#[derive(Serialize, Deserialize)]
-struct Run {
-    n: usize,
-    density: f64,
-    seed: u64,
-    relax: u64,
-    per_block: u64,
-    /// Blocks to measure in all.
-    target: usize,
-    sim: Simulation,
-    temperature: f64,
-    z: Vec<f64>,
-    nu: Vec<f64>,
-    v_th: Vec<f64>,
-    speed_density: Vec<Vec<f64>>,
-    c0: Counters,
-    t_start: f64,
-    /// Wall-clock seconds spent measuring, over every session of the run.
-    seconds: f64,
-}
-
-impl Run {
-    /// Builds the periodic box at `density` and relaxes it.
-    fn start(density: f64, p: Params) -> Result<Run, InputError> {
-        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(p.seed);
-        let (scene, disks) = init::square_box_gas(
-            p.n,
-            density,
-            Walls::periodic(),
-            init::Placement::Triangular,
-            1.0,
-            &mut rng,
-        )?;
-        let mut sim: Simulation = Simulation::new(&scene, &disks, Free, p.seed)?;
-        sim.run_collisions(p.relax * p.n as u64, &mut ());
-        Ok(Run {
-            n: p.n,
-            density,
-            seed: p.seed,
-            relax: p.relax,
-            per_block: p.collisions / p.blocks as u64,
-            target: p.blocks,
-            temperature: sim.temperature(), // constant: elastic collisions in a periodic box
-            c0: sim.counters(),
-            t_start: sim.time(),
-            sim,
-            z: vec![],
-            nu: vec![],
-            v_th: vec![],
-            speed_density: vec![],
-            seconds: 0.0,
-        })
-    }
-
-    // ANCHOR: run_state
-    /// Measures one block of `per_block` collisions.
-    fn block(&mut self) {
-        let start = Instant::now();
-        let sim = &mut self.sim;
-        let n = self.n as f64;
-        let mut m = Measure {
-            speeds: SpeedHistogram::new(SPEED_BINS, SPEED_WIDTH),
-            speed_time: 0.0,
-        };
-        sim.sync(&mut ()); // flights before the block belong to no block
-        let (collisions0, virial0, t0) = (sim.counters().collisions, sim.virial(), sim.time());
-        sim.run_collisions(self.per_block, &mut m);
-        sim.sync(&mut m);
-        let tau = sim.time() - t0;
-        // p A = N k_B T + virial/(d τ), d = 2
-        self.z
-            .push(1.0 + (sim.virial() - virial0) / (2.0 * n * self.temperature * tau));
-        self.nu
-            .push(2.0 * (sim.counters().collisions - collisions0) as f64 / (n * tau));
-        self.v_th.push(m.speed_time / (n * tau));
-        self.speed_density.push(m.speeds.density());
-        self.seconds += start.elapsed().as_secs_f64();
-    }
-    // ANCHOR_END: run_state
-
-    fn blocks_done(&self) -> usize {
-        self.z.len()
-    }
-
-    fn finish(self) -> State {
-        let counters = self.sim.counters() - self.c0;
-        State {
-            n: self.n,
-            density: self.density,
-            temperature: self.temperature,
-            simulated_time: self.sim.time() - self.t_start,
-            bytes_per_particle: self.sim.bytes_per_particle(),
-            closest_contact: self.sim.closest_contact(),
-            z: self.z,
-            nu: self.nu,
-            v_th: self.v_th,
-            speed_density: self.speed_density,
-            counters,
-            seconds: self.seconds,
-            measured_collisions: counters.collisions,
-        }
-    }
-}
-
-impl checkpoint::Resumable for Run {
-    fn advance(&mut self) -> bool {
-        if self.blocks_done() >= self.target {
-            return false;
-        }
-        self.block();
-        true
-    }
-    fn progress(&self) -> String {
-        format!("{} of {} blocks", self.blocks_done(), self.target)
-    }
-}
-
-/// Builds, relaxes and measures one state in `p.blocks` blocks.
-fn run_state(density: f64, p: Params) -> Result<State, InputError> {
-    let mut run = Run::start(density, p)?;
-    while checkpoint::Resumable::advance(&mut run) {}
-    Ok(run.finish())
-}
-
-fn headline(values: &[f64], reference: Option<f64>, source: &str) -> Headline {
+pub(crate) fn headline(values: &[f64], reference: Option<f64>, source: &str) -> Headline {
     let (value, stderr) = mean_stderr(values);
     Headline {
         value,
@@ -280,7 +12,7 @@ fn headline(values: &[f64], reference: Option<f64>, source: &str) -> Headline {
     }
 }
 
-fn run_facts(summary: &mut Summary, states: &[State]) {
+pub(crate) fn run_facts(summary: &mut Summary, states: &[State]) {
     let c = states
         .iter()
         .fold(Counters::default(), |a, s| a + s.counters);
@@ -313,7 +45,7 @@ fn run_facts(summary: &mut Summary, states: &[State]) {
 
 /// The run of a single state: new, or resumed from a checkpoint and extended to `--collisions`;
 /// saved at the end with `--checkpoint`, or on Ctrl-C ([`checkpoint::Session`]).
-fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
+pub(crate) fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
     let session = checkpoint::Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out);
     let mut run = match &args.saving.resume {
         Some(file) => {
@@ -432,7 +164,7 @@ fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
 }
 
 /// Z, χ, ν, ℓ, T and the pressure–collision-rate identity for one state.
-fn equilibrium_results(summary: &mut Summary, s: &State) {
+pub(crate) fn equilibrium_results(summary: &mut Summary, s: &State) {
     let (rho, t) = (s.density, s.temperature);
     let chi: Vec<f64> = s.z.iter().map(|z| (z - 1.0) / (2.0 * rho)).collect();
     let chi_h = theory::chi_henderson(rho);
@@ -497,7 +229,7 @@ fn equilibrium_results(summary: &mut Summary, s: &State) {
     );
 }
 
-fn print_headlines(s: &State) {
+pub(crate) fn print_headlines(s: &State) {
     if s.counters.overlapped > 0 {
         println!(
             "  note: {} collisions found the disks overlapping by round-off (closest {:.12} σ); the engine collided them at once, so no overlap deepened",
@@ -532,7 +264,7 @@ fn print_headlines(s: &State) {
     );
 }
 
-fn inputs(summary: &mut Summary, args: &Args, density: f64, p: Params) {
+pub(crate) fn inputs(summary: &mut Summary, args: &Args, density: f64, p: Params) {
     summary.input("n", p.n);
     summary.input("density", density);
     summary.input("collisions", p.collisions);
@@ -545,7 +277,7 @@ fn inputs(summary: &mut Summary, args: &Args, density: f64, p: Params) {
     summary.input("temperature", 1.0);
 }
 
-fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
+pub(crate) fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
     let densities: Vec<f64> = if args.quick {
         vec![0.1, 0.3, 0.5, 0.7]
     } else {
@@ -660,36 +392,4 @@ fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
         path.display()
     );
     Ok(())
-}
-
-const PROGRAM: &str = "hard-disks";
-
-/// Flags that describe the run itself, which a resumed run takes from its checkpoint.
-const FIXED_BY_CHECKPOINT: [&str; 6] = ["n", "density", "relax", "blocks", "seed", "quick"];
-
-fn check_checkpointing(args: &Args) -> Result<(), InputError> {
-    if args.sweep && (args.saving.checkpoint.is_some() || args.saving.resume.is_some()) {
-        return Err(InputError::Contradiction(
-            "checkpoint/resume: a --sweep runs many states at once; checkpoint single runs".into(),
-        ));
-    }
-    checkpoint::refuse_fixed_flags::<Args>(
-        args.saving.resume.is_some(),
-        &FIXED_BY_CHECKPOINT,
-        "--collisions (the new total), --out and --checkpoint",
-    )
-}
-
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = chapters::parse_args();
-    exit_on_input_error(check_checkpointing(&args));
-    let p = exit_on_input_error(Params::from(&args));
-    exit_on_input_error(init::check_density(args.density));
-    // The output helpers create `--out` on their first write, after the run: a refused input leaves
-    // nothing behind.
-    if args.sweep {
-        sweep(&args, p)
-    } else {
-        single(&args, p)
-    }
 }

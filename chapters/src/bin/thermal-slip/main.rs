@@ -1,0 +1,254 @@
+//! `thermal-slip`: a dilute gas slips along walls that carry a temperature gradient (notes §2.4, §2.7,
+//! eq 58, Table 5, Fig. 7 left).
+//!
+//! A square box of side L = √(N/n) (n = N/L² the number density of Table 5, n = 4ρ_A/π), thermal
+//! non-slip floor at T_b = 1 and ceiling at T_t, no gravity. Two stages, as in the notes:
+//!
+//! - **(A)** periodic sides: the gas settles into the one-dimensional conduction profile T(z);
+//! - **(B)** the sides become thermal non-slip walls at that T(z) (engine [`Wall::ProfiledNonSlip`],
+//!   interpolated between the rows of (A)), and the gas flows: along the side walls towards the hot
+//!   floor, back up through the middle.
+//!
+//! (B) measures on a mesh whose cells are about a mean free path ℓ wide the velocity v_z of the gas in
+//! the columns next to the side walls, and the heat flux q and pressure p of the bulk, against
+//! v_z = −q/(8p) (eq 58). Both stages run several independent initial conditions in parallel;
+//! error bars are from blocks. `--table5` runs both systems of Table 5.
+
+use chapters::checkpoint::{self, CheckpointError, Session};
+use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
+use chapters::output::{Headline, Summary, write_csv};
+use chapters::plot::{Chart, Figure, Series};
+use chapters::stationary::{
+    MeshRun, Stage, check_schedule, collisions_in, over, thermal_relaxation_time,
+};
+use chapters::{exit_on_input_error, parse_args};
+use clap::Parser;
+use engine::mesh::Block;
+use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
+use rand::SeedableRng;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+mod report;
+mod system;
+use report::*;
+use system::*;
+
+#[derive(Parser, Debug)]
+#[command(
+    about = "Thermal slip of a dilute gas along walls with a temperature gradient (notes §2.7, Table 5)",
+    allow_negative_numbers = true
+)]
+struct Args {
+    /// Number of disks.
+    #[arg(long, default_value_t = 1444)]
+    n: usize,
+    /// Area density ρ_A = πNσ²/(4L²) [default: π/4 × 0.05, Table 5's n = N/L² = 0.05].
+    #[arg(long)]
+    density: Option<f64>,
+    /// Temperature of the ceiling, in units of the floor's (0 < T_t/T_b < 1).
+    #[arg(long, default_value_t = 0.1)]
+    t_top: f64,
+    /// Mesh cells per side [default: L/ℓ rounded, cells about a mean free path wide].
+    #[arg(long)]
+    mesh: Option<usize>,
+    /// Relaxation of each stage, in units of the thermal relaxation time τ = L²/(π²κ).
+    #[arg(long, default_value_t = 10.0)]
+    relax: f64,
+    /// Measurement of stage (B) per initial condition, in units of τ ((A) measures a fifth of it).
+    #[arg(long, default_value_t = 100.0)]
+    measure: f64,
+    /// Collisions measured in (B) per initial condition (overrides --measure).
+    #[arg(long)]
+    collisions: Option<u64>,
+    /// Independent initial conditions per stage (run in parallel).
+    #[arg(long, default_value_t = 2)]
+    runs: usize,
+    /// Blocks per initial condition, for the error bars.
+    #[arg(long, default_value_t = 20)]
+    blocks: usize,
+    /// The side walls of stage (B): thermal non-slip walls carrying the profile of (A) (the notes'
+    /// experiment), or specular walls, which carry no temperature gradient.
+    #[arg(long, value_enum, default_value_t = SideWalls::Profiled)]
+    sides: SideWalls,
+    /// Run both systems of Table 5 (N = 1444, n = 0.05 and N = 8100, n = 0.01).
+    #[arg(long)]
+    table5: bool,
+    /// Seed of the first initial condition (the others follow it).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "out/thermal-slip")]
+    out: PathBuf,
+    /// A reduced run that finishes in seconds.
+    #[arg(long)]
+    quick: bool,
+    #[command(flatten)]
+    saving: checkpoint::Flags,
+}
+
+fn check(args: &Args) -> Result<(), InputError> {
+    check_schedule(
+        args.runs,
+        args.blocks,
+        args.relax,
+        args.measure,
+        args.collisions,
+    )
+}
+
+const PROGRAM: &str = "thermal-slip";
+
+/// Flags that describe the runs, which a resumed computation takes from its checkpoint.
+const FIXED_BY_CHECKPOINT: [&str; 13] = [
+    "n",
+    "density",
+    "t_top",
+    "sides",
+    "mesh",
+    "relax",
+    "measure",
+    "collisions",
+    "runs",
+    "blocks",
+    "table5",
+    "seed",
+    "quick",
+];
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Args = parse_args();
+    exit_on_input_error(check(&args));
+    let (session, saved) =
+        args.saving
+            .start::<Args, Progress, MeshRun>(PROGRAM, &args.out, &FIXED_BY_CHECKPOINT);
+    let (progress, pending) = match saved {
+        Some((p, runs)) => (p, Some(runs)),
+        None => (new_progress(&args), None),
+    };
+    let clock = Instant::now();
+    let progress = exit_on_input_error(progress.finish(&session, pending));
+    let wall = clock.elapsed().as_secs_f64();
+    let mut stages = progress.done.into_iter();
+    let outcomes: Vec<(Outcome, Plan)> = progress
+        .systems
+        .iter()
+        .zip(&progress.plans)
+        .map(|(&s, &plan)| {
+            let (a, b) = (stages.next().expect("[A]"), stages.next().expect("[B]"));
+            (Outcome::new(s, a, b), plan)
+        })
+        .collect();
+    let mut summary = Summary::default();
+    let first = &outcomes[0].0.system;
+    summary.input("n", first.n);
+    summary.input("density", first.density);
+    summary.input("number_density", first.number_density());
+    summary.input("t_bottom", T_BOTTOM);
+    summary.input("t_top", args.t_top);
+    summary.input("sides", format!("{:?}", args.sides).to_lowercase());
+    summary.input("mesh", first.mesh);
+    summary.input("relax_tau", args.relax);
+    summary.input("measure_tau", args.measure);
+    summary.input("runs", args.runs);
+    summary.input("blocks", args.blocks);
+    summary.input("table5", args.table5);
+    summary.input("seed", args.seed);
+    summary.input("quick", args.quick);
+    let total = outcomes
+        .iter()
+        .flat_map(|(o, _)| [o.a.counters, o.b.counters])
+        .fold(Counters::default(), |a, c| a + c);
+    let cpu: f64 = outcomes
+        .iter()
+        .map(|(o, _)| o.a.seconds + o.b.seconds)
+        .sum();
+    summary.run("collisions", total.collisions);
+    summary.run("wall_hits", total.wall_hits);
+    summary.run("cell_crossings", total.crossings);
+    summary.run("wall_seconds", wall);
+    summary.run("cpu_seconds", cpu);
+    summary.run("collisions_per_second", total.collisions as f64 / cpu);
+    summary.run(
+        "note",
+        "counts and seconds cover both stages, relaxation included, of every system and initial condition; rates per core",
+    );
+    let mut table = Vec::new();
+    println!("thermal slip, T_t/T_b = {}:", args.t_top);
+    for (k, (o, plan)) in outcomes.iter().enumerate() {
+        // the first system writes into the output folder, the second into a folder of its own
+        let dir = if k == 0 {
+            args.out.clone()
+        } else {
+            args.out.join(format!("n{}", o.system.n))
+        };
+        write_system(o, &dir)?;
+        summarize(&mut summary, o, if k == 0 { "" } else { "_8100" });
+        summary.run(
+            &format!("collisions_per_block_B_n{}", o.system.n),
+            plan.per_block_b,
+        );
+        summary.run(&format!("tau_n{}", o.system.n), o.system.tau());
+        let ell = o.system.mean_free_path();
+        table.push(vec![
+            o.system.n as f64,
+            o.system.number_density(),
+            args.t_top,
+            ell,
+            o.system.side(),
+            o.v_slip.0,
+            o.v_slip.1,
+            o.q_over_8p.0,
+            o.q_over_8p.1,
+            o.p.0,
+            o.q.0,
+        ]);
+        println!(
+            "  N = {:5}, n = {:.3}, ℓ = {:.1}, L = {:.0}, {} × {} mesh: v_z = {:+.4} ± {:.4} against −q/(8p) = {:+.4} ± {:.4} (p = {:.5}, q = {:.5}); notes: {}",
+            o.system.n,
+            o.system.number_density(),
+            ell,
+            o.system.side(),
+            o.system.mesh,
+            o.system.mesh,
+            o.v_slip.0,
+            o.v_slip.1,
+            -o.q_over_8p.0,
+            o.q_over_8p.1,
+            o.p.0,
+            o.q.0,
+            notes_row(o.system.n).map_or("—".into(), |r| format!(
+                "|v_z| = {}, |q/8p| = {}",
+                r.0, r.1
+            ))
+        );
+    }
+    write_csv(
+        &args.out,
+        "table5.csv",
+        &[
+            "n",
+            "number_density",
+            "t_top",
+            "mean_free_path",
+            "l",
+            "v_z",
+            "v_z_stderr",
+            "q_over_8p",
+            "q_over_8p_stderr",
+            "p",
+            "q",
+        ],
+        &table,
+    )?;
+    let path = summary.write(&args.out)?;
+    println!(
+        "{} collisions in {:.1} s; wrote {} and profile.csv, table5.csv, plots",
+        total.collisions,
+        wall,
+        path.display()
+    );
+    Ok(())
+}
