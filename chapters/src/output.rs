@@ -82,7 +82,7 @@ impl Summary {
     }
 }
 
-/// The processor this program runs on and how many cores it may use, as "<model name> (family F,
+/// The processor this program runs on and how many cores it may use, as "`<model name>` (family F,
 /// model M), C cores": the first processor of `/proc/cpuinfo` ("unknown processor" where there is
 /// none). The model name alone does not tell a processor's generations apart.
 pub fn machine() -> String {

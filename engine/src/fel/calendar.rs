@@ -3,7 +3,7 @@ use super::{EventQueue, winner};
 use serde::{Deserialize, Serialize};
 
 /// A calendar queue (Brown 1988; used for event-driven MD by Paul 2007): leaf times hashed into
-/// buckets of width w by ⌊t/w⌋ mod B, with lazy deletion as in [`LazyHeap`]. The next event is looked
+/// buckets of width w by ⌊t/w⌋ mod B, with lazy deletion as in [`LazyHeap`](super::LazyHeap). The next event is looked
 /// for bucket by bucket from the last one returned, within one "year" of B buckets; when that finds
 /// nothing, a full scan does. The width is re-estimated at every rebuild (when stale entries
 /// outnumber live ones three to one) as three mean gaps between the live times.

@@ -42,7 +42,7 @@ impl Quad {
     }
 }
 
-/// The tournament tree of [`Cbt`] with four children per node instead of two, the four in one cache
+/// The tournament tree of [`Cbt`](super::Cbt) with four children per node instead of two, the four in one cache
 /// line: a path from a leaf to the root has half the levels, and touches half the lines.
 ///
 /// It is the binary tree with every other level left out: a match of four is the binary match of
@@ -143,7 +143,7 @@ impl EventQueue for Cbt4 {
         }
     }
 
-    /// As for [`Cbt`]: the root's leaf replayed at +∞ all the way up.
+    /// As for [`Cbt`](super::Cbt): the root's leaf replayed at +∞ all the way up.
     #[inline]
     fn take_root(&mut self) -> Option<usize> {
         let root = self.replay::<false>(self.root.leaf as usize, f64::INFINITY);
