@@ -11,9 +11,11 @@
 use rayon::prelude::*;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
 
 /// Bumped whenever the layout of any saved state changes.
 pub const FORMAT_VERSION: u32 = 8;
@@ -40,8 +42,9 @@ pub enum CheckpointError {
     },
 }
 
-/// Writes `state` of program `program` to `path` (atomically: a temporary file renamed over it, so an
-/// interrupted save never leaves a half-written checkpoint behind).
+/// Writes `state` of program `program` to `path` atomically: a temporary file, written and flushed to
+/// the disk, then renamed over `path`, so that a save interrupted at any moment (even by SIGKILL or
+/// a power cut) leaves the previous checkpoint whole.
 pub fn save<T: Serialize>(path: &Path, program: &str, state: &T) -> Result<(), CheckpointError> {
     let io = |source| CheckpointError::Io {
         path: path.display().to_string(),
@@ -63,8 +66,18 @@ pub fn save<T: Serialize>(path: &Path, program: &str, state: &T) -> Result<(), C
         std::fs::create_dir_all(dir).map_err(io)?;
     }
     let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, &bytes).map_err(io)?;
-    std::fs::rename(&tmp, path).map_err(io)
+    let mut file = std::fs::File::create(&tmp).map_err(io)?;
+    file.write_all(&bytes).map_err(io)?;
+    file.sync_all().map_err(io)?;
+    drop(file);
+    std::fs::rename(&tmp, path).map_err(io)?;
+    // the rename itself reaches the disk with the folder's entry
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::File::open(dir)
+            .and_then(|d| d.sync_all())
+            .map_err(io)?;
+    }
+    Ok(())
 }
 
 /// Reads the state of program `program` from `path`.
@@ -118,17 +131,39 @@ pub fn load<T: DeserializeOwned>(path: &Path, program: &str) -> Result<T, Checkp
 }
 
 /// The `--checkpoint` and `--resume` flags, flattened into each binary's arguments.
-#[derive(clap::Args, Clone, Debug, Default)]
+#[derive(clap::Args, Clone, Debug)]
 pub struct Flags {
-    /// Save the full state to this file when the run ends, or at its next step on Ctrl-C, to
-    /// continue it with --resume.
+    /// Save the full state to this file while the run goes (every --checkpoint-every seconds), when
+    /// it ends, and at its next step on Ctrl-C, to continue it with --resume.
     #[arg(long)]
     pub checkpoint: Option<PathBuf>,
+    /// With --checkpoint: seconds of run time between two saves. A run killed at any moment loses
+    /// at most this much.
+    #[arg(long, default_value_t = 300.0, value_parser = positive_seconds)]
+    pub checkpoint_every: f64,
     /// Continue the run saved in this file: to --collisions in total where the binary extends runs
     /// (hard-disks, conduction), else to its planned end. The result is bit for bit that of an
     /// uninterrupted run.
     #[arg(long)]
     pub resume: Option<PathBuf>,
+}
+
+/// Parses `--checkpoint-every`: a number of seconds, more than 0.
+fn positive_seconds(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(x) if x > 0.0 && x.is_finite() => Ok(x),
+        _ => Err(format!("{s}: seconds, more than 0")),
+    }
+}
+
+impl Default for Flags {
+    fn default() -> Self {
+        Flags {
+            checkpoint: None,
+            checkpoint_every: 300.0,
+            resume: None,
+        }
+    }
 }
 
 impl Flags {
@@ -147,7 +182,8 @@ impl Flags {
             fixed,
             "--out and --checkpoint",
         ));
-        let session = Session::new(program, self.checkpoint.clone(), out);
+        let session =
+            Session::new(program, self.checkpoint.clone(), out).every(self.checkpoint_every);
         let saved = self
             .resume
             .as_ref()
@@ -187,13 +223,15 @@ pub trait Resumable: Serialize + DeserializeOwned + Send {
     fn progress(&self) -> String;
 }
 
-/// How a binary's runs are saved: at their end with `--checkpoint FILE`, and on Ctrl-C (to that
-/// file, or to `interrupted.ckpt` in the output folder) at the next step of every run.
+/// How a binary's runs are saved: with `--checkpoint FILE`, to that file every so many seconds of
+/// run time and at their end; and on Ctrl-C (to that file, or to `interrupted.ckpt` in the output
+/// folder) at the next step of every run.
 pub struct Session {
     program: &'static str,
     file: Option<PathBuf>,
     fallback: PathBuf,
     interrupted: Arc<AtomicBool>,
+    every: Option<Duration>,
 }
 
 impl Session {
@@ -208,7 +246,14 @@ impl Session {
             file,
             fallback: out.join("interrupted.ckpt"),
             interrupted,
+            every: None,
         }
+    }
+
+    /// Saves to the `--checkpoint` file every `seconds` of run time, besides at the end.
+    pub fn every(mut self, seconds: f64) -> Self {
+        self.every = Some(Duration::from_secs_f64(seconds));
+        self
     }
 
     /// The context (what the runs are runs of: parameters, plans) and the runs saved in `file` by
@@ -220,33 +265,50 @@ impl Session {
         load(file, self.program)
     }
 
-    /// Advances every run to completion, in parallel. On Ctrl-C the runs are saved with `context`
-    /// and the process exits with code 130, writing no results; at the end they are saved if
-    /// `--checkpoint` asked.
+    /// Advances every run to completion, in parallel. With `--checkpoint`, the runs pause at their
+    /// next step every period and are saved together; a run resumed from any of these saves ends
+    /// bit for bit as an uninterrupted one, since a pause between two steps touches nothing. On
+    /// Ctrl-C the runs are saved with `context` and the process exits with code 130, writing no
+    /// results; at the end they are saved if `--checkpoint` asked.
     pub fn run<C: Serialize, R: Resumable>(
         &self,
         context: &C,
         mut runs: Vec<R>,
     ) -> Result<Vec<R>, CheckpointError> {
-        runs.par_iter_mut().for_each(|r| {
-            while !self.interrupted.load(Ordering::SeqCst) && r.advance() {}
-        });
-        if self.interrupted.load(Ordering::SeqCst) {
-            let file = self.file.clone().unwrap_or_else(|| self.fallback.clone());
-            save(&file, self.program, &(context, &runs))?;
-            let progress: Vec<String> = runs.iter().map(R::progress).collect();
-            eprintln!(
-                "interrupted ({}): the state is in {}; continue with --resume {}",
-                progress.join("; "),
-                file.display(),
-                file.display()
-            );
-            std::process::exit(130);
+        let period = self.every.filter(|_| self.file.is_some());
+        loop {
+            let deadline = period.map(|p| Instant::now() + p);
+            let paused = AtomicBool::new(false);
+            runs.par_iter_mut().for_each(|r| {
+                while !self.interrupted.load(Ordering::SeqCst) {
+                    if deadline.is_some_and(|d| Instant::now() >= d) {
+                        paused.store(true, Ordering::SeqCst);
+                        break;
+                    }
+                    if !r.advance() {
+                        break;
+                    }
+                }
+            });
+            if self.interrupted.load(Ordering::SeqCst) {
+                let file = self.file.clone().unwrap_or_else(|| self.fallback.clone());
+                save(&file, self.program, &(context, &runs))?;
+                let progress: Vec<String> = runs.iter().map(R::progress).collect();
+                eprintln!(
+                    "interrupted ({}): the state is in {}; continue with --resume {}",
+                    progress.join("; "),
+                    file.display(),
+                    file.display()
+                );
+                std::process::exit(130);
+            }
+            if let Some(file) = &self.file {
+                save(file, self.program, &(context, &runs))?;
+            }
+            if !paused.load(Ordering::SeqCst) {
+                return Ok(runs);
+            }
         }
-        if let Some(file) = &self.file {
-            save(file, self.program, &(context, &runs))?;
-        }
-        Ok(runs)
     }
 }
 

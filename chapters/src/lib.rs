@@ -17,10 +17,42 @@ pub fn exit_on_input_error<T, E: std::fmt::Display>(r: Result<T, E>) -> T {
     })
 }
 
+/// Checks, before a run starts, that its output folder can be written: the folder if it exists,
+/// else the nearest folder above it, where it would be created. Leaves nothing behind.
+pub fn check_output_folder(dir: &std::path::Path) -> Result<(), engine::InputError> {
+    let mut existing = dir;
+    while !existing.exists() {
+        match existing.parent() {
+            Some(p) if !p.as_os_str().is_empty() => existing = p,
+            _ => {
+                existing = std::path::Path::new(".");
+                break;
+            }
+        }
+    }
+    let refused = |why: String| engine::InputError::range("out", dir.display(), why);
+    if !existing.is_dir() {
+        return Err(refused(format!(
+            "a folder ({} is a file)",
+            existing.display()
+        )));
+    }
+    let probe = existing.join(format!(".write-probe-{}", std::process::id()));
+    match std::fs::File::create(&probe) {
+        Ok(_) => std::fs::remove_file(&probe)
+            .map_err(|e| refused(format!("a folder this program can write in ({e})"))),
+        Err(e) => Err(refused(format!(
+            "a folder this program can write in ({}: {e})",
+            existing.display()
+        ))),
+    }
+}
+
 /// Parses the command line; a malformed argument is reported as clap's first line (which names the
-/// flag and what it accepts) and exit code 2. `--help` and `--version` print as usual.
+/// flag and what it accepts) and exit code 2. `--help` and `--version` print as usual. An `--out`
+/// folder that cannot be written is reported the same way, before anything runs.
 pub fn parse_args<A: clap::Parser>() -> A {
-    A::try_parse().unwrap_or_else(|e| {
+    let args = A::try_parse().unwrap_or_else(|e| {
         use clap::error::ErrorKind;
         if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
             e.exit();
@@ -31,7 +63,13 @@ pub fn parse_args<A: clap::Parser>() -> A {
             text.lines().next().unwrap_or("error: invalid arguments")
         );
         std::process::exit(2)
-    })
+    });
+    if let Ok(m) = A::command().try_get_matches()
+        && let Ok(Some(out)) = m.try_get_one::<std::path::PathBuf>("out")
+    {
+        exit_on_input_error(check_output_folder(out));
+    }
+    args
 }
 
 /// Whether the flag with id `id` (its long name with `_` for `-`) was given on the command line, as

@@ -183,3 +183,25 @@ fn independent_seeds_scatter_as_the_block_error_bars_say() {
         }
     }
 }
+
+#[test]
+fn an_output_folder_that_cannot_be_written_is_refused_before_the_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("a-file");
+    std::fs::write(&file, "not a folder").unwrap();
+    for bin in BINARIES {
+        for out in [
+            file.join("out"),
+            Path::new("/proc/no-such-folder").to_path_buf(),
+        ] {
+            let start = std::time::Instant::now();
+            let result = run(bin, &["--quick", "--out", out.to_str().unwrap()]);
+            let err = String::from_utf8_lossy(&result.stderr);
+            assert_eq!(result.status.code(), Some(2), "{bin} --out {out:?}: {err}");
+            assert_eq!(err.trim().lines().count(), 1, "{bin}: {err}");
+            assert!(err.contains("out"), "{bin}: {err}");
+            // reported at once, not after the run
+            assert!(start.elapsed().as_secs_f64() < 2.0, "{bin} ran first");
+        }
+    }
+}
