@@ -141,6 +141,9 @@ pub struct Flags {
     /// at most this much.
     #[arg(long, default_value_t = 300.0, value_parser = positive_seconds)]
     pub checkpoint_every: f64,
+    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
+    #[arg(long)]
+    pub quiet: bool,
     /// Continue the run saved in this file: to --collisions in total where the binary extends runs
     /// (hard-disks, conduction), else to its planned end. The result is bit for bit that of an
     /// uninterrupted run.
@@ -161,6 +164,7 @@ impl Default for Flags {
         Flags {
             checkpoint: None,
             checkpoint_every: 300.0,
+            quiet: false,
             resume: None,
         }
     }
@@ -221,6 +225,8 @@ pub trait Resumable: Serialize + DeserializeOwned + Send {
     fn advance(&mut self) -> bool;
     /// Where the run stands, for the message printed when it is interrupted.
     fn progress(&self) -> String;
+    /// Collisions done so far and planned in all, for the progress bar.
+    fn collisions(&self) -> (u64, u64);
 }
 
 /// How a binary's runs are saved: with `--checkpoint FILE`, to that file every so many seconds of
@@ -232,6 +238,7 @@ pub struct Session {
     fallback: PathBuf,
     interrupted: Arc<AtomicBool>,
     every: Option<Duration>,
+    quiet: bool,
 }
 
 impl Session {
@@ -247,7 +254,14 @@ impl Session {
             fallback: out.join("interrupted.ckpt"),
             interrupted,
             every: None,
+            quiet: false,
         }
+    }
+
+    /// Draws no progress bar.
+    pub fn quiet(mut self, quiet: bool) -> Self {
+        self.quiet = quiet;
+        self
     }
 
     /// Saves to the `--checkpoint` file every `seconds` of run time, besides at the end.
@@ -276,6 +290,12 @@ impl Session {
         mut runs: Vec<R>,
     ) -> Result<Vec<R>, CheckpointError> {
         let period = self.every.filter(|_| self.file.is_some());
+        let (done, planned) = runs
+            .iter()
+            .map(R::collisions)
+            .fold((0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
+        let bar = crate::progress::collisions(planned, self.quiet);
+        bar.set_position(done);
         loop {
             let deadline = period.map(|p| Instant::now() + p);
             let paused = AtomicBool::new(false);
@@ -285,12 +305,15 @@ impl Session {
                         paused.store(true, Ordering::SeqCst);
                         break;
                     }
+                    let before = r.collisions().0;
                     if !r.advance() {
                         break;
                     }
+                    bar.inc(r.collisions().0.saturating_sub(before));
                 }
             });
             if self.interrupted.load(Ordering::SeqCst) {
+                bar.abandon();
                 let file = self.file.clone().unwrap_or_else(|| self.fallback.clone());
                 save(&file, self.program, &(context, &runs))?;
                 let progress: Vec<String> = runs.iter().map(R::progress).collect();
@@ -306,6 +329,7 @@ impl Session {
                 save(file, self.program, &(context, &runs))?;
             }
             if !paused.load(Ordering::SeqCst) {
+                bar.finish_and_clear();
                 return Ok(runs);
             }
         }

@@ -7,6 +7,7 @@ pub mod fields;
 pub mod notebook;
 pub mod output;
 pub mod plot;
+pub mod progress;
 pub mod stationary;
 
 /// Prints an input error as one line naming the parameter and exits with code 2.

@@ -128,6 +128,14 @@ impl Resumable for MeshRun {
         true
     }
 
+    fn collisions(&self) -> (u64, u64) {
+        let measured = self.blocks().len() as u64 * self.per_block;
+        (
+            self.relaxed + measured,
+            self.relax + self.blocks as u64 * self.per_block,
+        )
+    }
+
     fn progress(&self) -> String {
         format!(
             "{} of {} relaxation collisions, {} of {} blocks",

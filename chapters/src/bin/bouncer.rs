@@ -59,6 +59,9 @@ struct Args {
     /// A reduced run that finishes in seconds.
     #[arg(long)]
     quick: bool,
+    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
+    #[arg(long)]
+    quiet: bool,
 }
 
 /// Validated run size.
@@ -254,16 +257,26 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Args = parse_args();
     let plan = exit_on_input_error(Plan::from(&args));
     let clock = Instant::now();
+    let bar = chapters::progress::steps(2 * plan.g_steps as u64, "columns of G", args.quiet);
     let exact: Vec<Column> = (0..plan.g_steps)
         .into_par_iter()
-        .map(|k| exact_column(&plan, k))
+        .map(|k| {
+            let c = exact_column(&plan, k);
+            bar.inc(1);
+            c
+        })
         .collect();
     let exact_seconds = clock.elapsed().as_secs_f64();
     let clock = Instant::now();
     let approx: Vec<Column> = (0..plan.g_steps)
         .into_par_iter()
-        .map(|k| approximate_column(&plan, k))
+        .map(|k| {
+            let c = approximate_column(&plan, k);
+            bar.inc(1);
+            c
+        })
         .collect();
+    bar.finish_and_clear();
     let approx_seconds = clock.elapsed().as_secs_f64();
 
     let rows = |cols: &[Column]| -> Vec<Vec<f64>> {

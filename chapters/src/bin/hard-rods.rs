@@ -17,6 +17,7 @@ use clap::Parser;
 use engine::InputError;
 use engine::rods::{Line, LineAverages, Rule, exact_density, exact_pair_density};
 use engine::stats::mean_stderr;
+use indicatif::ProgressBar;
 use rayon::prelude::*;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -67,6 +68,9 @@ struct Args {
     /// A reduced run that finishes in seconds.
     #[arg(long)]
     quick: bool,
+    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
+    #[arg(long)]
+    quiet: bool,
 }
 
 const DENSITY_BINS: usize = 100;
@@ -75,7 +79,13 @@ const VELOCITY_BINS: usize = 60;
 const V_MAX: f64 = 4.0;
 
 /// Runs `line` for `collisions` collisions in `blocks` blocks; one set of averages per block.
-fn measure(line: &mut Line, collisions: u64, blocks: usize, pair_range: f64) -> Vec<LineAverages> {
+fn measure(
+    line: &mut Line,
+    collisions: u64,
+    blocks: usize,
+    pair_range: f64,
+    bar: &ProgressBar,
+) -> Vec<LineAverages> {
     let per_block = collisions / blocks as u64;
     (0..blocks)
         .map(|_| {
@@ -92,6 +102,7 @@ fn measure(line: &mut Line, collisions: u64, blocks: usize, pair_range: f64) -> 
                 line.step(&mut avg);
             }
             line.finish(&mut avg);
+            bar.inc(per_block);
             avg
         })
         .collect()
@@ -178,7 +189,9 @@ fn rods(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let pair_range = 4.0 * a;
     let energies_before = line.sorted_energies();
     let clock = Instant::now();
-    let blocks = measure(&mut line, collisions, args.blocks, pair_range);
+    let bar = chapters::progress::collisions(collisions, args.quiet);
+    let blocks = measure(&mut line, collisions, args.blocks, pair_range, &bar);
+    bar.finish_and_clear();
     let seconds = clock.elapsed().as_secs_f64();
     // equal masses pass their velocities on and the ends reverse them, so the set of energies
     // never changes
@@ -363,6 +376,9 @@ struct Size {
 
 fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let per_particle = if args.quick { 400 } else { 20_000 };
+    let planned = |n: usize| args.collisions.unwrap_or(per_particle * n as u64) + 100 * n as u64;
+    let total = args.sizes.iter().map(|&n| planned(n)).sum();
+    let bar = chapters::progress::collisions(total, args.quiet);
     let sizes: Vec<Size> = args
         .sizes
         .par_iter()
@@ -386,8 +402,8 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                 .collect();
             line.set_velocities(&equal);
             let clock = Instant::now();
-            measure(&mut line, 100 * n as u64, 2, 0.0);
-            let blocks = measure(&mut line, collisions, args.blocks, 0.0);
+            measure(&mut line, 100 * n as u64, 2, 0.0, &bar);
+            let blocks = measure(&mut line, collisions, args.blocks, 0.0, &bar);
             let seconds = clock.elapsed().as_secs_f64();
             let kurt: Vec<f64> = blocks.iter().map(|b| b.kurtosis()).collect();
             let (k, ks) = mean_stderr(&kurt);
@@ -406,6 +422,7 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             }
         })
         .collect();
+    bar.finish_and_clear();
     let wv = 2.0 * V_MAX / VELOCITY_BINS as f64;
     let mut rows = Vec::new();
     for s in &sizes {

@@ -20,6 +20,7 @@ use engine::{
     Free, InputError, Observer, PairPotential, Particle, Scene, Simulation, Species, Steps, Vec2,
     Walls, init,
 };
+use indicatif::ProgressBar;
 use rand::SeedableRng;
 use rayon::prelude::*;
 use std::path::PathBuf;
@@ -66,6 +67,9 @@ struct Args {
     /// A reduced run that finishes in seconds.
     #[arg(long)]
     quick: bool,
+    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
+    #[arg(long)]
+    quiet: bool,
 }
 
 /// Unwrapped displacement of every disk, from its flights (exact for straight flights).
@@ -317,11 +321,15 @@ fn phase(s: &Stage) -> &'static str {
     }
 }
 
-fn cool(args: &Args, density: f64, plan: (u64, u64), n: usize) -> Vec<Stage> {
+fn cool(args: &Args, density: f64, plan: (u64, u64), n: usize, bar: &ProgressBar) -> Vec<Stage> {
     let mut sim = exit_on_input_error(build(n, density, args.seed));
     args.temperatures
         .iter()
-        .map(|&t| stage(&mut sim, density, t, args, plan))
+        .map(|&t| {
+            let s = stage(&mut sim, density, t, args, plan);
+            bar.inc(1);
+            s
+        })
         .collect()
 }
 
@@ -343,10 +351,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         vec![args.density]
     };
     let clock = Instant::now();
+    let stages = (densities.len() * args.temperatures.len()) as u64;
+    let bar = chapters::progress::steps(stages, "stages", args.quiet);
     let runs: Vec<Vec<Stage>> = densities
         .par_iter()
-        .map(|&rho| cool(&args, rho, plan, n))
+        .map(|&rho| cool(&args, rho, plan, n, &bar))
         .collect();
+    bar.finish_and_clear();
     let wall = clock.elapsed().as_secs_f64();
     let main_run = runs
         .iter()

@@ -86,6 +86,9 @@ struct Args {
     /// A reduced run that finishes in seconds.
     #[arg(long)]
     quick: bool,
+    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
+    #[arg(long)]
+    quiet: bool,
 }
 
 /// Measurement grid: every 0.1 collisions per particle.
@@ -271,6 +274,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .flat_map(|r| (0..replicas).map(move |k| (r, k)))
         .collect();
     let clock = Instant::now();
+    let bar = chapters::progress::steps(jobs.len() as u64, "runs", args.quiet);
     let runs: Vec<((usize, usize), Run)> = jobs
         .par_iter()
         .map(|&(r, k)| {
@@ -280,9 +284,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .wrapping_add((r * replicas + k) as u64);
             let keep = rules[r] == chosen && k == 0;
             let how = (rules[r], args.pairs);
-            ((r, k), run(n, start, how, tau_max, seed, keep))
+            let done = ((r, k), run(n, start, how, tau_max, seed, keep));
+            bar.inc(1);
+            done
         })
         .collect();
+    bar.finish_and_clear();
     let wall = clock.elapsed().as_secs_f64();
     let of_rule = |r: usize| {
         runs.iter()

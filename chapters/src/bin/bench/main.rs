@@ -57,6 +57,9 @@ struct Args {
     /// A reduced run that finishes in seconds.
     #[arg(long)]
     quick: bool,
+    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
+    #[arg(long)]
+    quiet: bool,
 }
 
 /// The queues measured, by name in `scaling.csv`, with their legend labels.
@@ -110,6 +113,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .collect();
     let clock = Instant::now();
     let mut points = Vec::new();
+    let bar = chapters::progress::steps(
+        (args.densities.len() * sizes.len()) as u64,
+        "sizes and densities",
+        args.quiet,
+    );
     for &density in &args.densities {
         for &n in &sizes {
             let collisions = (args.collisions_per_disk * n as u64).max(floor);
@@ -133,9 +141,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             if n <= 100 {
                 points.push(run(measure_solution(n, density, 5 * n as u64, args.seed)));
             }
-            eprintln!("  ρ_A = {density}, N = {n} done");
+            bar.inc(1);
         }
     }
+    bar.finish_and_clear();
     let wall = clock.elapsed().as_secs_f64();
     let rows: Vec<Vec<String>> = points
         .iter()

@@ -53,7 +53,6 @@ pub fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         }
         let p = measure_tuned::<Cbt4>("cbt4", n, density, collisions, args.seed, |_| {});
         rows.push((2.0, 0.0, exit_on_input_error(p)));
-        eprintln!("  ρ_A = {density} done");
     }
     let table: Vec<Vec<f64>> = rows
         .iter()

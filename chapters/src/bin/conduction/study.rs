@@ -7,7 +7,8 @@ use super::*;
 /// `--resume` and measured up to `--collisions` per initial condition in blocks of the saved size.
 pub(crate) fn checkpointed_study(base: State, args: &Args) -> (Outcome, Plan) {
     let session = Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out)
-        .every(args.saving.checkpoint_every);
+        .every(args.saving.checkpoint_every)
+        .quiet(args.saving.quiet);
     let ((state, mut plan), mut runs): ((State, Plan), Vec<Initial>) = match &args.saving.resume {
         Some(file) => exit_on_input_error(session.resume(file)),
         None => {

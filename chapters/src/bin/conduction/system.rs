@@ -229,6 +229,17 @@ impl Initial {
 }
 
 impl Resumable for Initial {
+    fn collisions(&self) -> (u64, u64) {
+        let (done, plan) = match self {
+            Initial::Free(p) => (p.sim.counters().collisions, p.plan),
+            Initial::Gravity(p) => (p.sim.counters().collisions, p.plan),
+        };
+        (
+            done,
+            (plan.relax + plan.blocks as u64 * plan.per_block).max(done),
+        )
+    }
+
     fn advance(&mut self) -> bool {
         match self {
             Initial::Free(p) => p.advance(),

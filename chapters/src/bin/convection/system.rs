@@ -225,6 +225,17 @@ impl Run {
 }
 
 impl Resumable for Run {
+    fn collisions(&self) -> (u64, u64) {
+        let plan = self.plan;
+        let fields = if plan.mesh {
+            FIELD_BLOCKS as u64 * (plan.collisions / 20)
+        } else {
+            0
+        };
+        let done = self.sim.counters().collisions;
+        (done, (plan.relax + plan.collisions + fields).max(done))
+    }
+
     fn advance(&mut self) -> bool {
         let clock = Instant::now();
         let (plan, sim) = (self.plan, &mut self.sim);

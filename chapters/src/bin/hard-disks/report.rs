@@ -47,7 +47,8 @@ pub(crate) fn run_facts(summary: &mut Summary, states: &[State]) {
 /// saved at the end with `--checkpoint`, or on Ctrl-C ([`checkpoint::Session`]).
 pub(crate) fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
     let session = checkpoint::Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out)
-        .every(args.saving.checkpoint_every);
+        .every(args.saving.checkpoint_every)
+        .quiet(args.saving.quiet);
     let mut run = match &args.saving.resume {
         Some(file) => {
             let ((), mut saved): ((), Vec<Run>) = exit_on_input_error(session.resume(file));
@@ -284,12 +285,18 @@ pub(crate) fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Er
     } else {
         (1..=14).map(|k| 0.05 * k as f64).collect()
     };
+    let bar = chapters::progress::steps(densities.len() as u64, "densities", args.saving.quiet);
     let states: Vec<State> = exit_on_input_error(
         densities
             .par_iter()
-            .map(|&d| run_state(d, p))
+            .map(|&d| {
+                let s = run_state(d, p);
+                bar.inc(1);
+                s
+            })
             .collect::<Result<_, _>>(),
     );
+    bar.finish_and_clear();
     let mut summary = Summary::default();
     inputs(&mut summary, args, args.density, p);
     summary.input("densities", densities.clone());

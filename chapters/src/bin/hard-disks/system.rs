@@ -202,6 +202,12 @@ impl checkpoint::Resumable for Run {
     fn progress(&self) -> String {
         format!("{} of {} blocks", self.blocks_done(), self.target)
     }
+    fn collisions(&self) -> (u64, u64) {
+        (
+            self.blocks_done() as u64 * self.per_block,
+            self.target as u64 * self.per_block,
+        )
+    }
 }
 
 /// Builds, relaxes and measures one state in `p.blocks` blocks.
