@@ -1,4 +1,4 @@
-use super::side::cost_model_side;
+use super::side::{cost_model_side, free_path};
 use super::*;
 
 fn walk(cells: &Cells, cell: usize) -> Vec<u32> {
@@ -281,4 +281,21 @@ fn gathering_keeps_every_disk_of_the_cells_but_the_excluded_and_reuses_its_stora
     }
     // a slot is written only at the count kept so far, at most 12
     assert!(near.buf.len() <= 13, "{}", near.buf.len());
+}
+
+#[test]
+fn the_cost_models_free_path_is_the_theorys_to_the_bit() {
+    for rho_a in [0.001, 0.01, 0.05, 0.1, 0.13, 0.3] {
+        let theory = crate::theory::mean_free_path(rho_a, crate::theory::chi_henderson(rho_a), 1.0);
+        assert_eq!(
+            free_path(rho_a, 1.0).to_bits(),
+            theory.to_bits(),
+            "ρ_A = {rho_a}"
+        );
+        assert_eq!(
+            free_path(rho_a, 1.5).to_bits(),
+            crate::theory::mean_free_path(rho_a, crate::theory::chi_henderson(rho_a), 1.5)
+                .to_bits()
+        );
+    }
 }
