@@ -211,22 +211,33 @@ fn an_interrupted_thermal_slip_computation_resumes_bit_for_bit() {
     let whole = quick(bin, &[], &dir.path().join("whole"));
     let ckpt = dir.path().join("ts.ckpt");
     let child = std::process::Command::new(bin)
-        .args(["--quick", "--checkpoint", ckpt.to_str().unwrap(), "--out"])
+        .args(["--quick", "--checkpoint", ckpt.to_str().unwrap()])
+        .args(["--checkpoint-every", "0.3", "--out"])
         .arg(dir.path().join("cut"))
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    // stage [A] takes about a fifth of the run: this lands in [B] on this machine
-    std::thread::sleep(std::time::Duration::from_millis(2500));
-    let _ = std::process::Command::new("kill")
+    // the first periodic save says the run is under way, seconds before its end: interrupt it then
+    let start = std::time::Instant::now();
+    while !ckpt.exists() {
+        assert!(start.elapsed().as_secs() < 60, "no checkpoint written");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let kill = std::process::Command::new("kill")
         .args(["-INT", &child.id().to_string()])
-        .status();
+        .status()
+        .unwrap();
+    assert!(kill.success());
     let out = child.wait_with_output().unwrap();
-    let code = out.status.code();
-    assert!(
-        code == Some(130) || code == Some(0),
-        "{code:?}: {}",
+    assert_eq!(
+        out.status.code(),
+        Some(130),
+        "interrupted, saved, exit code 130: {}",
         String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        !dir.path().join("cut").join("summary.json").exists(),
+        "no partial result"
     );
     let again = dir.path().join("again");
     let resumed = common::resume(bin, &ckpt, &again);
