@@ -217,13 +217,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             for s in &states {
                 exit_on_input_error(check(&args, s));
             }
+            let bar = chapters::progress::steps(states.len() as u64, "states", args.saving.quiet);
             let outcomes: Vec<Outcome> = states
                 .iter()
                 .map(|&s| {
                     let s = settle(s);
-                    study(s, plan_for(&s, &args), &args, args.seed)
+                    let o = study(s, plan_for(&s, &args), &args, args.seed);
+                    bar.inc(1);
+                    o
                 })
                 .collect();
+            bar.finish_and_clear();
             write_sweep(sweep, &outcomes, &args, plan_for(&states[0], &args))
         }
     }
