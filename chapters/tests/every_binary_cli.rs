@@ -1,4 +1,4 @@
-//! What every chapter binary owes its user (issue: reliability): malformed arguments are refused
+//! What every chapter binary owes its user: malformed arguments are refused
 //! with exit code 2 and one line naming the flag; the same seed gives the same results, bit for bit;
 //! different seeds give independent runs, whose spread matches the block error bars.
 

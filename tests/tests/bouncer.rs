@@ -116,7 +116,7 @@ fn the_straightforward_program_follows_the_same_bounces() {
 proptest::proptest! {
     #![proptest_config(proptest::prelude::ProptestConfig::with_cases(200))]
 
-    /// Inelastic impacts never stall the bouncer (issue: reliability): whatever the amplitude,
+    /// Inelastic impacts never stall the bouncer: whatever the amplitude,
     /// restitution and start, time keeps moving, every event is finite, and a ball that chatters
     /// down either sticks (and leaves again when A > 1) or rests for ever (A ≤ 1), in finitely many
     /// events.

@@ -1,6 +1,6 @@
 //! Every closed-form event time against brute force: the first root found by scanning the motion on
 //! a fine grid of times and bisecting the first sign change. Random configurations, plus the grazing
-//! and touching ones where closed forms go wrong (issue: reliability).
+//! and touching ones where closed forms go wrong.
 
 use engine::prediction::{fall_time, linear_exit_time, pair_exit_time, pair_time, rise_time};
 use engine::{Steps, Vec2};

@@ -1,4 +1,4 @@
-//! Long runs and extreme states (issue: reliability). The engine must be trusted for 10⁹ collisions:
+//! Long runs and extreme states. The engine must be trusted for 10⁹ collisions:
 //! clocks rebased so that no digits are lost, energy and momentum kept to round-off, no overlaps, no
 //! stalls, no event in the past, near close packing as in the dilute gas.
 

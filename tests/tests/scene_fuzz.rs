@@ -1,4 +1,4 @@
-//! Any scene either runs or is refused with an error, never a panic (issue: reliability). Random,
+//! Any scene either runs or is refused with an error, never a panic. Random,
 //! often absurd, parameters go through the same path a user's flags do: the initial state from
 //! `engine::init`, then `Simulation::new`, then events.
 

@@ -248,8 +248,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 value: p.rate,
                 stderr: None,
                 reference: Some(3e6),
-                source: "default queue (cbt4), one run; reference: the issue's target of 3 M/s"
-                    .into(),
+                source:
+                    "default queue (cbt4), one run; reference: 3 M/s, the speed this engine aims at"
+                        .into(),
             },
         );
     }
