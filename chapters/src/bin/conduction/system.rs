@@ -234,9 +234,11 @@ impl Resumable for Initial {
             Initial::Free(p) => (p.sim.counters().collisions, p.plan),
             Initial::Gravity(p) => (p.sim.counters().collisions, p.plan),
         };
+        // the relaxation runs in RELAXATION_SAMPLES chunks, rounded up
+        let relax = RELAXATION_SAMPLES as u64 * plan.relax.div_ceil(RELAXATION_SAMPLES as u64);
         (
             done,
-            (plan.relax + plan.blocks as u64 * plan.per_block).max(done),
+            (relax + plan.blocks as u64 * plan.per_block).max(done),
         )
     }
 

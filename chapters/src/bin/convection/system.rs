@@ -232,8 +232,11 @@ impl Resumable for Run {
         } else {
             0
         };
+        // the cycles as they run: each of ⌈collisions/cycle⌉ samples C every `every` collisions
+        let every = sample_every(self.state.n, plan.cycle);
+        let cycles = plan.collisions.div_ceil(plan.cycle) * (plan.cycle / every) * every;
         let done = self.sim.counters().collisions;
-        (done, (plan.relax + plan.collisions + fields).max(done))
+        (done, (plan.relax + cycles + fields).max(done))
     }
 
     fn advance(&mut self) -> bool {
