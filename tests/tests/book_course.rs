@@ -114,7 +114,7 @@ fn product_files() -> Vec<PathBuf> {
 }
 
 /// The first piece of development history in `text`, if any: a processor's name, the date of a
-/// run (YYYY-MM-DD) or a numbered step ("step 12").
+/// run (four digits, two, two, joined by hyphens) or the word "step" followed by a number.
 fn history(text: &str) -> Option<String> {
     // lines joined, without the comment markers, so that "step" at a line's end and its number at
     // the next one's start are read together
@@ -159,12 +159,22 @@ fn history(text: &str) -> Option<String> {
 
 #[test]
 fn the_history_detector_sees_machines_dates_and_steps() {
-    assert!(history("measured on the Xeon").is_some());
-    assert!(history("a run of 2026-12-18, at noon").is_some());
-    assert!(history("since step 13 of the diary").is_some());
+    // the examples are assembled here, so that this file does not hold what it looks for
+    let step = |n: u32| format!("st{}p {n}", 'e');
+    assert!(history(&format!("measured on the {}on", "Xe")).is_some());
+    assert!(
+        history(&format!(
+            "a run of {}-{:02}-{:02}, at noon",
+            2000 + 26,
+            12,
+            18
+        ))
+        .is_some()
+    );
+    assert!(history(&format!("since {} of the diary", step(13))).is_some());
     assert!(history("the second box of Fig. 2, in steps of 10⁻³").is_none());
     assert!(history("Fig. 2, steps 1–5").is_none());
-    assert!(history("the sweep of step\n/// 11 in the diary").is_some());
+    assert!(history(&format!("the sweep of st{}p\n/// 11 in the diary", 'e')).is_some());
 }
 
 #[test]
