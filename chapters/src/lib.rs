@@ -53,7 +53,7 @@ pub fn check_output_folder(dir: &std::path::Path) -> Result<(), engine::InputErr
 /// flag and what it accepts) and exit code 2. `--help` and `--version` print as usual. An `--out`
 /// folder that cannot be written is reported the same way, before anything runs.
 pub fn parse_args<A: clap::Parser>() -> A {
-    let args = A::try_parse().unwrap_or_else(|e| {
+    let refuse = |e: clap::Error| -> ! {
         use clap::error::ErrorKind;
         if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
             e.exit();
@@ -64,10 +64,11 @@ pub fn parse_args<A: clap::Parser>() -> A {
             text.lines().next().unwrap_or("error: invalid arguments")
         );
         std::process::exit(2)
-    });
-    if let Ok(m) = A::command().try_get_matches()
-        && let Ok(Some(out)) = m.try_get_one::<std::path::PathBuf>("out")
-    {
+    };
+    // one parse: the matches give the arguments and the --out folder to check
+    let matches = A::command().try_get_matches().unwrap_or_else(|e| refuse(e));
+    let args = A::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e));
+    if let Ok(Some(out)) = matches.try_get_one::<std::path::PathBuf>("out") {
         exit_on_input_error(check_output_folder(out));
     }
     args
