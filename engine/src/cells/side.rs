@@ -2,10 +2,9 @@
 //! which a cost model of crossings against candidates is least.
 use super::{Cells, SIDE_MARGIN};
 
-/// What one cell crossing costs, in predictions of a candidate pair: a fit of the time per
-/// collision to the crossings and candidates of the cell-side rows of `bench --sweep` at
-/// ρ_A = 0.05, N = 10⁴ (about 115 ns per crossing and 21 ns per candidate; the speed chapter's
-/// exercises refit it).
+/// What one cell crossing costs, in predictions of a candidate pair: the ratio of the two costs in
+/// a least-squares fit of the time per collision to the crossings and candidates of the cell-side
+/// rows of `bench --sweep` at ρ_A = 0.05, N = 10⁴ (the speed chapter's exercise 4 refits it).
 const CROSSING_OVER_CANDIDATE: f64 = 5.6;
 
 /// Below this multiple of the interaction range the cost model's optimum is too shallow to be worth
