@@ -171,6 +171,14 @@ impl Default for Flags {
 }
 
 impl Flags {
+    /// The session these flags ask for: its checkpoint file and period, and whether it draws a
+    /// progress bar; the Ctrl-C fallback file goes to `out`.
+    pub fn session(&self, program: &'static str, out: &Path) -> Session {
+        Session::new(program, self.checkpoint.clone(), out)
+            .every(self.checkpoint_every)
+            .quiet(self.quiet)
+    }
+
     /// Starts a binary's checkpointed computation: with `--resume`, refuses the run-fixing flags
     /// `fixed` of the command line `A` (one line and exit code 2, as any input error); installs
     /// the Ctrl-C session of `program`, whose fallback file goes to `out`; and returns it with the
@@ -186,8 +194,7 @@ impl Flags {
             fixed,
             "--out and --checkpoint",
         ));
-        let session =
-            Session::new(program, self.checkpoint.clone(), out).every(self.checkpoint_every);
+        let session = self.session(program, out);
         let saved = self
             .resume
             .as_ref()
@@ -339,6 +346,22 @@ impl Session {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_flags_make_the_session_they_describe() {
+        let dir = tempfile::tempdir().unwrap();
+        let flags = Flags {
+            checkpoint: Some(dir.path().join("run.ckpt")),
+            checkpoint_every: 2.5,
+            quiet: true,
+            resume: None,
+        };
+        let s = flags.session("test", dir.path());
+        assert!(s.quiet);
+        assert_eq!(s.every, Some(Duration::from_secs_f64(2.5)));
+        assert_eq!(s.file, flags.checkpoint);
+        assert!(!Flags::default().session("test", dir.path()).quiet);
+    }
 
     #[test]
     fn a_state_comes_back_bit_for_bit_and_damage_is_named() {

@@ -3,7 +3,8 @@
 //! resumed after each kill from whatever checkpoint is on the disk, ends with the summary and the
 //! speed histogram of an uninterrupted run, bit for bit. A checkpoint file left half-written by a
 //! kill, or one that is cut, damaged, foreign or of another version, is handled: the first is never
-//! read, the others are refused with one line and exit code 2.
+//! read, the others are refused with one line and exit code 2. And the progress bar shows on a
+//! terminal, not with `--quiet`, and never in a pipe.
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -190,5 +191,40 @@ fn a_bad_checkpoint_period_is_refused() {
             err.contains("checkpoint-every") && err.trim().lines().count() == 1,
             "{err}"
         );
+    }
+}
+
+/// What a run writes to a terminal (through `script`, which gives it one).
+fn on_a_terminal(bin: &str, args: &[&str]) -> String {
+    let command = std::iter::once(bin)
+        .chain(args.iter().copied())
+        .collect::<Vec<_>>()
+        .join(" ");
+    let out = Command::new("script")
+        .args(["-q", "-e", "-c", &command, "/dev/null"])
+        .output()
+        .expect("script (util-linux) runs");
+    assert!(out.status.success(), "{command}");
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn a_terminal_sees_the_progress_bar_and_quiet_hides_it() {
+    let dir = tempfile::tempdir().unwrap();
+    for bin in [BIN, env!("CARGO_BIN_EXE_couette")] {
+        let out = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+        let shown = on_a_terminal(bin, &["--quick", "--out", &out("a")]);
+        assert!(
+            shown.contains("collisions,") && shown.contains("left"),
+            "{bin}: no bar"
+        );
+        let hidden = on_a_terminal(bin, &["--quick", "--quiet", "--out", &out("b")]);
+        assert!(!hidden.contains("collisions,"), "{bin} --quiet drew a bar");
+        // and a pipe, as in every other test, never gets one
+        let piped = Command::new(bin)
+            .args(["--quick", "--out", &out("c")])
+            .output()
+            .unwrap();
+        assert!(!String::from_utf8_lossy(&piped.stderr).contains("collisions,"));
     }
 }

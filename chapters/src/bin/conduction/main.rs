@@ -16,7 +16,7 @@
 //! derives it and resolves the notes' footnote); the relaxation curve measures it. `--sweep` runs the
 //! studies of Figs 9–11 (ratio against C_t*, ρ̄_A and N).
 
-use chapters::checkpoint::{self, Resumable, Session};
+use chapters::checkpoint::{self, Resumable};
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};

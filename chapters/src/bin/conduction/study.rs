@@ -6,9 +6,7 @@ use super::*;
 /// One state, its initial conditions advanced under a checkpoint session: new, or resumed from
 /// `--resume` and measured up to `--collisions` per initial condition in blocks of the saved size.
 pub(crate) fn checkpointed_study(base: State, args: &Args) -> (Outcome, Plan) {
-    let session = Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out)
-        .every(args.saving.checkpoint_every)
-        .quiet(args.saving.quiet);
+    let session = args.saving.session(PROGRAM, &args.out);
     let ((state, mut plan), mut runs): ((State, Plan), Vec<Initial>) = match &args.saving.resume {
         Some(file) => exit_on_input_error(session.resume(file)),
         None => {

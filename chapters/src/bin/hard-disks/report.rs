@@ -46,9 +46,7 @@ pub(crate) fn run_facts(summary: &mut Summary, states: &[State]) {
 /// The run of a single state: new, or resumed from a checkpoint and extended to `--collisions`;
 /// saved at the end with `--checkpoint`, or on Ctrl-C ([`checkpoint::Session`]).
 pub(crate) fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
-    let session = checkpoint::Session::new(PROGRAM, args.saving.checkpoint.clone(), &args.out)
-        .every(args.saving.checkpoint_every)
-        .quiet(args.saving.quiet);
+    let session = args.saving.session(PROGRAM, &args.out);
     let mut run = match &args.saving.resume {
         Some(file) => {
             let ((), mut saved): ((), Vec<Run>) = exit_on_input_error(session.resume(file));
