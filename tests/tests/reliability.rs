@@ -59,7 +59,7 @@ fn ten_million_collisions_at_density_0_3_keep_energy_momentum_and_the_hard_core(
 }
 
 #[test]
-#[ignore = "a billion collisions, 12–16 minutes on one core: cargo test --release -p cross-tests --test reliability -- --ignored (README; numbers in the book's engine chapter)"]
+#[ignore = "a billion collisions, about 10 minutes on one core: cargo test --release -p cross-tests --test reliability -- --ignored (README; numbers in the book's engine chapter)"]
 fn a_billion_collisions_at_density_0_3_keep_energy_momentum_and_the_hard_core() {
     let (l, disks) = square_box_disks(1000, 0.3, true, false, 12);
     let mut sim = engine_for(l, &disks, true);
