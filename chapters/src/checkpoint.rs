@@ -141,9 +141,6 @@ pub struct Flags {
     /// at most this much.
     #[arg(long, default_value_t = 300.0, value_parser = positive_seconds)]
     pub checkpoint_every: f64,
-    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
-    #[arg(long)]
-    pub quiet: bool,
     /// Continue the run saved in this file: to --collisions in total where the binary extends runs
     /// (hard-disks, conduction), else to its planned end. The result is bit for bit that of an
     /// uninterrupted run.
@@ -164,64 +161,8 @@ impl Default for Flags {
         Flags {
             checkpoint: None,
             checkpoint_every: 300.0,
-            quiet: false,
             resume: None,
         }
-    }
-}
-
-impl Flags {
-    /// The session these flags ask for: its checkpoint file and period, and whether it draws a
-    /// progress bar; the Ctrl-C fallback file goes to `out`.
-    pub fn session(&self, program: &'static str, out: &Path) -> Session {
-        Session::new(program, self.checkpoint.clone(), out)
-            .every(self.checkpoint_every)
-            .quiet(self.quiet)
-    }
-
-    /// Starts a binary's checkpointed computation: with `--resume`, refuses the run-fixing flags
-    /// `fixed` of the command line `A` (one line and exit code 2, as any input error); installs
-    /// the Ctrl-C session of `program`, whose fallback file goes to `out`; and returns it with the
-    /// saved context and runs when resuming, or `None` for a fresh start.
-    pub fn start<A: clap::CommandFactory, C: DeserializeOwned, R: Resumable>(
-        &self,
-        program: &'static str,
-        out: &Path,
-        fixed: &[&str],
-    ) -> (Session, Option<(C, Vec<R>)>) {
-        crate::exit_on_input_error(refuse_fixed_flags::<A>(
-            self.resume.is_some(),
-            fixed,
-            "--out and --checkpoint",
-        ));
-        let session = self.session(program, out);
-        let saved = self
-            .resume
-            .as_ref()
-            .map(|file| crate::exit_on_input_error(session.resume(file)));
-        (session, saved)
-    }
-}
-
-/// With `--resume`, the flags that describe the run (`fixed`, by clap id) come from the checkpoint:
-/// giving one on the command line is a contradiction, named with what may be given (`allowed`).
-pub fn refuse_fixed_flags<A: clap::CommandFactory>(
-    resume: bool,
-    fixed: &[&str],
-    allowed: &str,
-) -> Result<(), engine::InputError> {
-    if !resume {
-        return Ok(());
-    }
-    match fixed
-        .iter()
-        .find(|flag| crate::given_on_command_line::<A>(flag))
-    {
-        Some(flag) => Err(engine::InputError::Contradiction(format!(
-            "--{} with --resume: the saved run fixes it; give only {allowed}",
-            flag.replace('_', "-")
-        ))),
-        None => Ok(()),
     }
 }
 
@@ -346,22 +287,6 @@ impl Session {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn the_flags_make_the_session_they_describe() {
-        let dir = tempfile::tempdir().unwrap();
-        let flags = Flags {
-            checkpoint: Some(dir.path().join("run.ckpt")),
-            checkpoint_every: 2.5,
-            quiet: true,
-            resume: None,
-        };
-        let s = flags.session("test", dir.path());
-        assert!(s.quiet);
-        assert_eq!(s.every, Some(Duration::from_secs_f64(2.5)));
-        assert_eq!(s.file, flags.checkpoint);
-        assert!(!Flags::default().session("test", dir.path()).quiet);
-    }
 
     #[test]
     fn a_state_comes_back_bit_for_bit_and_damage_is_named() {

@@ -1,8 +1,9 @@
-//! What every chapter binary shares: writing its outputs the same way (`summary.json` and CSV files
-//! in the `--out` folder, figures as PNG and SVG) and turning input errors into one line and exit
-//! code 2.
+//! What every chapter binary shares: the study driver ([`driver`]) that parses its flags, runs,
+//! saves and reports it; writing its outputs the same way (`summary.json` and CSV files in the
+//! `--out` folder, figures as PNG and SVG); and turning input errors into one line and exit code 2.
 
 pub mod checkpoint;
+pub mod driver;
 pub mod fields;
 pub mod notebook;
 pub mod output;
@@ -49,39 +50,26 @@ pub fn check_output_folder(dir: &std::path::Path) -> Result<(), engine::InputErr
     }
 }
 
-/// Parses the command line; a malformed argument is reported as clap's first line (which names the
-/// flag and what it accepts) and exit code 2. `--help` and `--version` print as usual. An `--out`
-/// folder that cannot be written is reported the same way, before anything runs.
+/// Parses the command line of a tool that is not a study (the exercise checker): a malformed
+/// argument is clap's first line and exit code 2. Studies parse through [`driver::main`].
 pub fn parse_args<A: clap::Parser>() -> A {
-    let refuse = |e: clap::Error| -> ! {
-        use clap::error::ErrorKind;
-        if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
-            e.exit();
-        }
-        let text = e.to_string();
-        eprintln!(
-            "{}",
-            text.lines().next().unwrap_or("error: invalid arguments")
-        );
-        std::process::exit(2)
-    };
-    // one parse: the matches give the arguments and the --out folder to check
-    let matches = A::command().try_get_matches().unwrap_or_else(|e| refuse(e));
-    let args = A::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e));
-    if let Ok(Some(out)) = matches.try_get_one::<std::path::PathBuf>("out") {
-        exit_on_input_error(check_output_folder(out));
-    }
-    args
+    A::try_parse().unwrap_or_else(|e| refuse_arguments(e))
 }
 
-/// Whether the flag with id `id` (its long name with `_` for `-`) was given on the command line, as
-/// opposed to taking its default.
-pub fn given_on_command_line<A: clap::CommandFactory>(id: &str) -> bool {
-    A::command()
-        .try_get_matches()
-        .ok()
-        .and_then(|m| m.value_source(id))
-        .is_some_and(|s| s == clap::parser::ValueSource::CommandLine)
+/// Ends the program on a command line clap refused: `--help` and `--version` print as usual;
+/// anything else prints clap's first line (which names the flag and what it accepts) and exits
+/// with code 2.
+pub fn refuse_arguments(e: clap::Error) -> ! {
+    use clap::error::ErrorKind;
+    if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+        e.exit();
+    }
+    let text = e.to_string();
+    eprintln!(
+        "{}",
+        text.lines().next().unwrap_or("error: invalid arguments")
+    );
+    std::process::exit(2)
 }
 
 /// The book's pages as doc comments, so that their Rust examples compile and run with the tests

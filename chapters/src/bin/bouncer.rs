@@ -7,16 +7,17 @@
 //! fixed at its rest position, only its velocity kept): the two diagrams side by side, their distance
 //! per G, and their costs.
 
+use chapters::driver::{self, Common, Driver, RunResult, Study};
+use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::InputError;
 use engine::bouncer::{Bouncer, HighBounce, Next, check};
 use rand::{RngExt, SeedableRng};
 use rayon::prelude::*;
 use std::f64::consts::{PI, TAU};
-use std::path::PathBuf;
+
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
@@ -50,18 +51,8 @@ struct Args {
     /// 10⁻¹⁵ … 10⁻³: the end of a chattering sequence, summed in closed form.
     #[arg(long, default_value_t = engine::bouncer::STICK_SPEED)]
     stick: f64,
-    /// Seed of the initial conditions.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/bouncer")]
-    out: PathBuf,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
-    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
-    #[arg(long)]
-    quiet: bool,
+    #[command(flatten)]
+    common: Common,
 }
 
 /// Validated run size.
@@ -89,7 +80,7 @@ impl Plan {
                 format!("g-max > g-min = {}", args.g_min),
             ));
         }
-        let (g_steps, ics, transient) = if args.quick {
+        let (g_steps, ics, transient) = if args.common.quick {
             (
                 args.g_steps.min(40),
                 args.ics.min(6),
@@ -123,7 +114,7 @@ impl Plan {
             transient,
             keep: args.keep,
             stick: args.stick,
-            seed: args.seed,
+            seed: args.common.seed,
         })
     }
 
@@ -253,11 +244,25 @@ fn diagram(title: &str, plan: &Plan, columns: &[Column]) -> Chart {
     }
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = parse_args();
+impl Study for Args {
+    const NAME: &'static str = "bouncer";
+    fn common(&self) -> &Common {
+        &self.common
+    }
+    fn run(&self, driver: &Driver) -> RunResult {
+        study(self, driver)
+    }
+}
+
+fn main() {
+    driver::main::<Args>()
+}
+
+/// The study, from the parsed flags.
+fn study(args: &Args, driver: &Driver) -> RunResult {
     let plan = exit_on_input_error(Plan::from(&args));
     let clock = Instant::now();
-    let bar = chapters::progress::steps(2 * plan.g_steps as u64, "columns of G", args.quiet);
+    let bar = driver.steps(2 * plan.g_steps as u64, "columns of G");
     let exact: Vec<Column> = (0..plan.g_steps)
         .into_par_iter()
         .map(|k| {
@@ -285,9 +290,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .flat_map(|(k, c)| c.v_out.iter().map(move |&v| vec![plan.g(k), v]))
             .collect()
     };
-    write_csv(&args.out, "bifurcation.csv", &["G", "v_out"], &rows(&exact))?;
     write_csv(
-        &args.out,
+        &args.common.out,
+        "bifurcation.csv",
+        &["G", "v_out"],
+        &rows(&exact),
+    )?;
+    write_csv(
+        &args.common.out,
         "bifurcation_high_bounce.csv",
         &["G", "v_out"],
         &rows(&approx),
@@ -304,7 +314,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     write_csv(
-        &args.out,
+        &args.common.out,
         "comparison.csv",
         &[
             "G",
@@ -323,7 +333,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ],
         columns: 2,
     }
-    .write(&args.out, "bifurcation")?;
+    .write(&args.common.out, "bifurcation")?;
     Chart {
         title: "Exact model against the high-bounce approximation".into(),
         x_label: "G = Aω²/g".into(),
@@ -338,7 +348,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             None,
         )],
     }
-    .write(&args.out, "comparison")?;
+    .write(&args.common.out, "comparison")?;
 
     // the period-1 orbit: v' = π for every G where it is stable; measured as the kept bounces
     // within 10⁻⁶ of π
@@ -371,7 +381,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summary.input("keep", plan.keep);
     summary.input("stick", plan.stick);
     summary.input("seed", plan.seed);
-    summary.input("quick", args.quick);
+    summary.input("quick", args.common.quick);
     summary.run("bounces_exact", eb);
     summary.run("sticks_exact", total(&exact, |c| c.sticks));
     summary.run("root_evaluations_exact", total(&exact, |c| c.evaluations));
@@ -404,7 +414,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .into(),
         },
     );
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!(
         "bouncer, η = {}: exact model {eb} bounces in {exact_seconds:.2} s ({:.2} M/s, {:.1} \
          evaluations per bounce); high bounce {ab} in {approx_seconds:.2} s ({:.2} M/s)",

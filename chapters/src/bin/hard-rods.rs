@@ -10,16 +10,17 @@
 //! Maxwellian (kurtosis 3) and against the uniform distribution on the energy sphere
 //! (kurtosis 3N/(N + 2)).
 
+use chapters::driver::{self, Common, Driver, RunResult, Study};
+use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::InputError;
 use engine::rods::{Line, LineAverages, Rule, exact_density, exact_pair_density};
 use engine::stats::mean_stderr;
 use indicatif::ProgressBar;
 use rayon::prelude::*;
-use std::path::PathBuf;
+
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
@@ -59,18 +60,8 @@ struct Args {
         value_delimiter = ','
     )]
     sizes: Vec<usize>,
-    /// Seed of the initial state (and of the angles).
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/hard-rods")]
-    out: PathBuf,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
-    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
-    #[arg(long)]
-    quiet: bool,
+    #[command(flatten)]
+    common: Common,
 }
 
 const DENSITY_BINS: usize = 100;
@@ -170,7 +161,7 @@ fn check(args: &Args) -> Result<(), InputError> {
     Ok(())
 }
 
-fn rods(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
+fn rods(args: &Args, driver: &Driver) -> RunResult {
     let (n, a) = (args.n, 1.0);
     let l = if args.packing > 0.0 {
         n as f64 * a / args.packing
@@ -178,10 +169,12 @@ fn rods(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         n as f64
     };
     let a = if args.packing > 0.0 { a } else { 0.0 };
-    let collisions = args
-        .collisions
-        .unwrap_or(if args.quick { 2_000_000 } else { 20_000_000 });
-    let mut line = exit_on_input_error(Line::new(n, a, l, Rule::Elastic, 1.0, args.seed));
+    let collisions = args.collisions.unwrap_or(if args.common.quick {
+        2_000_000
+    } else {
+        20_000_000
+    });
+    let mut line = exit_on_input_error(Line::new(n, a, l, Rule::Elastic, 1.0, args.common.seed));
     let masses: Vec<f64> = (0..n)
         .map(|i| if i % 2 == 1 { args.mass_ratio } else { 1.0 })
         .collect();
@@ -189,7 +182,7 @@ fn rods(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let pair_range = 4.0 * a;
     let energies_before = line.sorted_energies();
     let clock = Instant::now();
-    let bar = chapters::progress::collisions(collisions, args.quiet);
+    let bar = driver.collisions(collisions);
     let blocks = measure(&mut line, collisions, args.blocks, pair_range, &bar);
     bar.finish_and_clear();
     let seconds = clock.elapsed().as_secs_f64();
@@ -211,7 +204,7 @@ fn rods(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         .map(|k| vec![(k as f64 + 0.5) * w, density[k].0, density[k].1, exact[k]])
         .collect();
     write_csv(
-        &args.out,
+        &args.common.out,
         "density.csv",
         &["x", "density", "stderr", "exact"],
         &rows,
@@ -238,7 +231,7 @@ fn rods(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             ),
         ],
     }
-    .write(&args.out, "density")?;
+    .write(&args.common.out, "density")?;
 
     let mut pair_chi2 = f64::NAN;
     if pair_range > 0.0 {
@@ -254,7 +247,7 @@ fn rods(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             .map(|k| vec![(k as f64 + 0.5) * wr, pair[k].0, pair[k].1, exact[k]])
             .collect();
         write_csv(
-            &args.out,
+            &args.common.out,
             "pair.csv",
             &["r", "density", "stderr", "exact"],
             &rows,
@@ -273,7 +266,7 @@ fn rods(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                 ),
             ],
         }
-        .write(&args.out, "pair")?;
+        .write(&args.common.out, "pair")?;
     }
 
     let pressures: Vec<f64> = blocks.iter().map(|b| b.pressure()).collect();
@@ -287,8 +280,8 @@ fn rods(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     summary.input("l", l);
     summary.input("collisions", collisions);
     summary.input("blocks", args.blocks);
-    summary.input("seed", args.seed);
-    summary.input("quick", args.quick);
+    summary.input("seed", args.common.seed);
+    summary.input("quick", args.common.quick);
     summary.input("points", false);
     summary.run("collisions", line.collisions);
     summary.run("simulated_time", line.t);
@@ -344,7 +337,7 @@ fn rods(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             source: "measured pair density bins against the exact result, block errors".into(),
         },
     );
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!(
         "hard rods, N = {n}, N a/L = {}: {} collisions in {seconds:.1} s ({:.2} M/s)",
         args.packing,
@@ -374,11 +367,11 @@ struct Size {
     seconds: f64,
 }
 
-fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let per_particle = if args.quick { 400 } else { 20_000 };
+fn points(args: &Args, driver: &Driver) -> RunResult {
+    let per_particle = if args.common.quick { 400 } else { 20_000 };
     let planned = |n: usize| args.collisions.unwrap_or(per_particle * n as u64) + 100 * n as u64;
     let total = args.sizes.iter().map(|&n| planned(n)).sum();
-    let bar = chapters::progress::collisions(total, args.quiet);
+    let bar = driver.collisions(total);
     let sizes: Vec<Size> = args
         .sizes
         .par_iter()
@@ -394,7 +387,7 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
                     Rule::RandomAngle
                 },
                 1.0,
-                args.seed,
+                args.common.seed,
             ));
             // start far from Maxwell: every speed equal (kurtosis 1), momentum zero
             let equal: Vec<f64> = (0..n)
@@ -434,7 +427,7 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     write_csv(
-        &args.out,
+        &args.common.out,
         "velocity.csv",
         &["n", "v", "density", "stderr", "maxwell"],
         &rows,
@@ -447,7 +440,7 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     write_csv(
-        &args.out,
+        &args.common.out,
         "kurtosis.csv",
         &["n", "kurtosis", "stderr", "maxwell", "energy_sphere"],
         &krows,
@@ -484,7 +477,7 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         y_label: "f(v), time weighted".into(),
         series,
     }
-    .write(&args.out, "velocity")?;
+    .write(&args.common.out, "velocity")?;
     let logn = |n: f64| n.log10();
     // against the energy sphere, where the differences are visible at large N
     Chart {
@@ -507,15 +500,15 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             ),
         ],
     }
-    .write(&args.out, "kurtosis")?;
+    .write(&args.common.out, "kurtosis")?;
 
     let mut summary = Summary::default();
     summary.input("points", true);
     summary.input("weighted", args.weighted);
     summary.input("sizes", args.sizes.clone());
     summary.input("blocks", args.blocks);
-    summary.input("seed", args.seed);
-    summary.input("quick", args.quick);
+    summary.input("seed", args.common.seed);
+    summary.input("quick", args.common.quick);
     let total: u64 = sizes.iter().map(|s| s.collisions).sum();
     let seconds: f64 = sizes.iter().map(|s| s.seconds).sum();
     summary.run("collisions", total);
@@ -534,7 +527,7 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             ),
         ),
     );
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!("random-angle points (Problem 2.4): kurtosis ⟨v⁴⟩/⟨v²⟩²");
     for s in &sizes {
         let n = s.n as f64;
@@ -555,12 +548,28 @@ fn points(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = parse_args();
-    exit_on_input_error(check(&args));
+impl Study for Args {
+    const NAME: &'static str = "hard-rods";
+    fn common(&self) -> &Common {
+        &self.common
+    }
+    fn check(&self) -> Result<(), InputError> {
+        check(self)
+    }
+    fn run(&self, driver: &Driver) -> RunResult {
+        study(self, driver)
+    }
+}
+
+fn main() {
+    driver::main::<Args>()
+}
+
+/// The study, from the parsed flags.
+fn study(args: &Args, driver: &Driver) -> RunResult {
     if args.points {
-        points(&args)
+        points(args, driver)
     } else {
-        rods(&args)
+        rods(args, driver)
     }
 }

@@ -6,16 +6,16 @@
 //! and measures the relaxation rate of the fourth moment for both rules, over independent replicas run
 //! in parallel, against the closed-form rates λ = 4/15 (hard disks) and 1/4 (isotropic).
 
+use chapters::driver::{self, Common, Driver, RunResult, Study};
+use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::{exit_on_input_error, parse_args};
 use clap::{Parser, ValueEnum};
 use engine::InputError;
 use engine::maxwellization::{Scattering, Start, Velocities, h_equilibrium};
 use engine::stats::mean_stderr;
 use rand::SeedableRng;
-use rayon::prelude::*;
-use std::path::PathBuf;
+
 use std::time::Instant;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -77,18 +77,8 @@ struct Args {
     /// Independent replicas per rule, for the error bars.
     #[arg(long, default_value_t = 6)]
     replicas: usize,
-    /// Seed.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/maxwellization")]
-    out: PathBuf,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
-    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
-    #[arg(long)]
-    quiet: bool,
+    #[command(flatten)]
+    common: Common,
 }
 
 /// Measurement grid: every 0.1 collisions per particle.
@@ -226,7 +216,7 @@ fn run(
 }
 
 fn validate(args: &Args) -> Result<(usize, f64, usize), InputError> {
-    let (n, tau, replicas) = if args.quick {
+    let (n, tau, replicas) = if args.common.quick {
         (
             args.n.min(100_000),
             args.collisions_per_particle.min(12.0),
@@ -260,8 +250,22 @@ fn gaussian(c: f64) -> f64 {
     (-0.5 * c * c).exp() / std::f64::consts::TAU.sqrt()
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = parse_args();
+impl Study for Args {
+    const NAME: &'static str = "maxwellization";
+    fn common(&self) -> &Common {
+        &self.common
+    }
+    fn run(&self, driver: &Driver) -> RunResult {
+        study(self, driver)
+    }
+}
+
+fn main() {
+    driver::main::<Args>()
+}
+
+/// The study, from the parsed flags.
+fn study(args: &Args, driver: &Driver) -> RunResult {
     let (n, tau_max, replicas) = exit_on_input_error(validate(&args));
     let start = match args.start {
         StartArg::Ring => Start::Ring,
@@ -274,22 +278,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .flat_map(|r| (0..replicas).map(move |k| (r, k)))
         .collect();
     let clock = Instant::now();
-    let bar = chapters::progress::steps(jobs.len() as u64, "runs", args.quiet);
-    let runs: Vec<((usize, usize), Run)> = jobs
-        .par_iter()
-        .map(|&(r, k)| {
-            let seed = args
-                .seed
-                .wrapping_mul(1000)
-                .wrapping_add((r * replicas + k) as u64);
-            let keep = rules[r] == chosen && k == 0;
-            let how = (rules[r], args.pairs);
-            let done = ((r, k), run(n, start, how, tau_max, seed, keep));
-            bar.inc(1);
-            done
-        })
-        .collect();
-    bar.finish_and_clear();
+    let runs: Vec<((usize, usize), Run)> = driver.sweep(&jobs, "runs", |&(r, k)| {
+        let seed = driver
+            .seed()
+            .wrapping_mul(1000)
+            .wrapping_add((r * replicas + k) as u64);
+        let keep = rules[r] == chosen && k == 0;
+        let how = (rules[r], args.pairs);
+        ((r, k), run(n, start, how, tau_max, seed, keep))
+    });
     let wall = clock.elapsed().as_secs_f64();
     let of_rule = |r: usize| {
         runs.iter()
@@ -326,7 +323,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         rates.push((*rule, m, s.unwrap_or(f64::NAN)));
     }
     write_csv(
-        &args.out,
+        &args.common.out,
         "moments.csv",
         &[
             "collisions_per_particle",
@@ -364,7 +361,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         y_label: "log₁₀ [(2m₂² − m₄)/(2m₂² − m₄)₀]".into(),
         series,
     }
-    .write(&args.out, "moments")?;
+    .write(&args.common.out, "moments")?;
 
     // H and the snapshots, from the first replica of the chosen rule
     let r_chosen = rules.iter().position(|&r| r == chosen).unwrap();
@@ -380,7 +377,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(|&(t, _, h, _)| vec![t, h, h_eq])
         .collect();
     write_csv(
-        &args.out,
+        &args.common.out,
         "H.csv",
         &["collisions_per_particle", "H", "H_equilibrium"],
         &h_rows,
@@ -401,7 +398,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ),
         ],
     }
-    .write(&args.out, "H")?;
+    .write(&args.common.out, "H")?;
     let w = SPEED_MAX / SPEED_BINS as f64;
     let mut speed_rows = Vec::new();
     let mut comp_rows = Vec::new();
@@ -414,13 +411,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     write_csv(
-        &args.out,
+        &args.common.out,
         "speeds.csv",
         &["collisions_per_particle", "speed", "density", "maxwell"],
         &speed_rows,
     )?;
     write_csv(
-        &args.out,
+        &args.common.out,
         "components.csv",
         &["collisions_per_particle", "c_x", "density", "gaussian"],
         &comp_rows,
@@ -462,7 +459,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ],
         columns: 2,
     }
-    .write(&args.out, "distributions")?;
+    .write(&args.common.out, "distributions")?;
 
     let total: u64 = runs.iter().map(|(_, x)| x.collisions).sum();
     let busy: f64 = runs.iter().map(|(_, x)| x.seconds).sum();
@@ -474,8 +471,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summary.input("pairs", format!("{:?}", args.pairs));
     summary.input("collisions_per_particle", tau_max);
     summary.input("replicas", replicas);
-    summary.input("seed", args.seed);
-    summary.input("quick", args.quick);
+    summary.input("seed", args.common.seed);
+    summary.input("quick", args.common.quick);
     summary.run("collisions", total);
     summary.run("wall_seconds", wall);
     summary.run("collisions_per_second_per_core", total as f64 / busy);
@@ -529,7 +526,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .into(),
         },
     );
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!(
         "maxwellization, N = {n}: {total} collisions, {:.1} M/s per core, energy drift {drift:.1e}",
         total as f64 / busy / 1e6

@@ -7,15 +7,16 @@
 //! (explicit Euler and velocity Verlet, at several steps) and charts the section's energy error
 //! against cost: exact events against time stepping.
 
+use chapters::driver::{self, Common, Driver, RunResult, Study};
+use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::InputError;
 use engine::two_balls::{Event, Scheme, Stepped, TwoBalls, check_mass_ratio, parabola};
 use rand::{RngExt, SeedableRng};
 use rayon::prelude::*;
-use std::path::PathBuf;
+
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
@@ -43,15 +44,8 @@ struct Args {
         value_delimiter = ','
     )]
     steps: Vec<f64>,
-    /// Seed of the initial conditions.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/two-balls")]
-    out: PathBuf,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
+    #[command(flatten)]
+    common: Common,
 }
 
 /// `ics` initial conditions: ball 1 leaving the floor, (x₂, v₂) uniform under the parabola.
@@ -192,7 +186,7 @@ fn validate(args: &Args) -> Result<(usize, usize), InputError> {
             return Err(InputError::range("steps", dt, "each 0 < dt ≤ 0.5"));
         }
     }
-    let (ics, hits) = if args.quick {
+    let (ics, hits) = if args.common.quick {
         (args.ics.min(4), args.hits.min(300))
     } else {
         (args.ics, args.hits)
@@ -206,11 +200,25 @@ fn validate(args: &Args) -> Result<(usize, usize), InputError> {
     Ok((ics, hits))
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = parse_args();
+impl Study for Args {
+    const NAME: &'static str = "two-balls";
+    fn common(&self) -> &Common {
+        &self.common
+    }
+    fn run(&self, driver: &Driver) -> RunResult {
+        study(self, driver)
+    }
+}
+
+fn main() {
+    driver::main::<Args>()
+}
+
+/// The study, from the parsed flags.
+fn study(args: &Args, _: &Driver) -> RunResult {
     let (ics, hits) = exit_on_input_error(validate(&args));
     let clock = Instant::now();
-    let starts = initial_conditions(args.r, ics, args.seed);
+    let starts = initial_conditions(args.r, ics, args.common.seed);
     let (main_sections, worst) = sections(&starts, hits);
     let seconds = clock.elapsed().as_secs_f64();
 
@@ -219,24 +227,24 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .enumerate()
         .flat_map(|(ic, s)| s.iter().map(move |&(x, v)| vec![ic as f64, x, v]))
         .collect();
-    write_csv(&args.out, "section.csv", &["ic", "x2", "v2"], &rows)?;
+    write_csv(&args.common.out, "section.csv", &["ic", "x2", "v2"], &rows)?;
     section_chart(
         args.r,
         &main_sections,
         format!("Poincaré section, R = {}, {ics} initial conditions", args.r),
     )
-    .write(&args.out, "section")?;
+    .write(&args.common.out, "section")?;
 
     if !args.panels.is_empty() {
         let charts = args
             .panels
             .iter()
             .map(|&r| {
-                let (s, _) = sections(&initial_conditions(r, ics, args.seed), hits);
+                let (s, _) = sections(&initial_conditions(r, ics, args.common.seed), hits);
                 section_chart(r, &s, format!("R = {r}"))
             })
             .collect();
-        Panels { charts, columns: 2 }.write(&args.out, "sections")?;
+        Panels { charts, columns: 2 }.write(&args.common.out, "sections")?;
     }
 
     // speed against accuracy, on a few of the same initial conditions
@@ -269,7 +277,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     write_csv(
-        &args.out,
+        &args.common.out,
         "tradeoff.csv",
         &[
             "method",
@@ -315,7 +323,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ),
         ],
     }
-    .write(&args.out, "tradeoff")?;
+    .write(&args.common.out, "tradeoff")?;
 
     let mut summary = Summary::default();
     summary.input("r", args.r);
@@ -323,8 +331,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summary.input("hits", hits);
     summary.input("panels", args.panels.clone());
     summary.input("steps", args.steps.clone());
-    summary.input("seed", args.seed);
-    summary.input("quick", args.quick);
+    summary.input("seed", args.common.seed);
+    summary.input("quick", args.common.quick);
     let floor_hits = (ics * hits) as u64;
     summary.run("floor_hits", floor_hits);
     summary.run("wall_seconds", seconds);
@@ -364,7 +372,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             m.seconds_per_hit,
         );
     }
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!(
         "two balls, R = {}: {floor_hits} floor hits in {seconds:.2} s; max |E − 1| = {worst:.1e}",
         args.r

@@ -16,14 +16,15 @@ mod measure;
 mod soft;
 mod sweep;
 
+use chapters::driver::{self, Common, Driver, RunResult, Study};
+use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::{Calendar, Cbt, Cbt4, InputError, LazyHeap, LinearScan, init};
 use measure::{Point, measure, measure_solution};
 use serde_json::Value;
-use std::path::PathBuf;
+
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
@@ -41,12 +42,6 @@ struct Args {
     /// Measured collisions per run: this many per disk, and at least 500 000.
     #[arg(long, default_value_t = 10)]
     collisions_per_disk: u64,
-    /// Seed.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/bench")]
-    out: PathBuf,
     /// Sweep list capacity and cell size at N = 10⁴ instead of scaling with N.
     #[arg(long)]
     sweep: bool,
@@ -54,12 +49,8 @@ struct Args {
     /// soft disks of several steepnesses and time steps.
     #[arg(long)]
     soft: bool,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
-    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
-    #[arg(long)]
-    quiet: bool,
+    #[command(flatten)]
+    common: Common,
 }
 
 /// The queues measured, by name in `scaling.csv`, with their legend labels.
@@ -93,16 +84,32 @@ fn check(args: &Args) -> Result<(), InputError> {
     Ok(())
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = parse_args();
-    exit_on_input_error(check(&args));
+impl Study for Args {
+    const NAME: &'static str = "bench";
+    fn common(&self) -> &Common {
+        &self.common
+    }
+    fn check(&self) -> Result<(), InputError> {
+        check(self)
+    }
+    fn run(&self, driver: &Driver) -> RunResult {
+        study(self, driver)
+    }
+}
+
+fn main() {
+    driver::main::<Args>()
+}
+
+/// The study, from the parsed flags.
+fn study(args: &Args, driver: &Driver) -> RunResult {
     if args.sweep {
         return sweep::sweep(&args);
     }
     if args.soft {
         return soft::soft(&args);
     }
-    let (n_max, floor) = if args.quick {
+    let (n_max, floor) = if args.common.quick {
         (args.n_max.min(10_000), 50_000)
     } else {
         (args.n_max, 500_000)
@@ -113,33 +120,51 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .collect();
     let clock = Instant::now();
     let mut points = Vec::new();
-    let bar = chapters::progress::steps(
+    let bar = driver.steps(
         (args.densities.len() * sizes.len()) as u64,
         "sizes and densities",
-        args.quiet,
     );
     for &density in &args.densities {
         for &n in &sizes {
             let collisions = (args.collisions_per_disk * n as u64).max(floor);
             let run = |p: Result<Point, InputError>| exit_on_input_error(p);
             points.push(run(measure::<Cbt4>(
-                "cbt4", n, density, collisions, args.seed,
+                "cbt4",
+                n,
+                density,
+                collisions,
+                args.common.seed,
             )));
             points.push(run(measure::<Cbt>(
-                "cbt", n, density, collisions, args.seed,
+                "cbt",
+                n,
+                density,
+                collisions,
+                args.common.seed,
             )));
             points.push(run(measure::<LazyHeap>(
-                "heap", n, density, collisions, args.seed,
+                "heap",
+                n,
+                density,
+                collisions,
+                args.common.seed,
             )));
-            let calendar = measure::<Calendar>("calendar", n, density, collisions, args.seed);
+            let calendar =
+                measure::<Calendar>("calendar", n, density, collisions, args.common.seed);
             points.push(run(calendar));
             if n <= 3_000 {
-                let scan = measure::<LinearScan>("scan", n, density, collisions / 10, args.seed);
+                let scan =
+                    measure::<LinearScan>("scan", n, density, collisions / 10, args.common.seed);
                 points.push(run(scan));
             }
             // the O(N²) program is bearable at N = 100 only (it checks 9 images of every pair)
             if n <= 100 {
-                points.push(run(measure_solution(n, density, 5 * n as u64, args.seed)));
+                points.push(run(measure_solution(
+                    n,
+                    density,
+                    5 * n as u64,
+                    args.common.seed,
+                )));
             }
             bar.inc(1);
         }
@@ -162,8 +187,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ]
         })
         .collect();
-    chapters::output::ensure_dir(&args.out)?;
-    let mut w = csv::Writer::from_path(args.out.join("scaling.csv"))?;
+    chapters::output::ensure_dir(&args.common.out)?;
+    let mut w = csv::Writer::from_path(args.common.out.join("scaling.csv"))?;
     w.write_record([
         "queue",
         "n",
@@ -202,7 +227,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .collect(),
         })
         .collect();
-    Panels { charts, columns: 3 }.write(&args.out, "scaling")?;
+    Panels { charts, columns: 3 }.write(&args.common.out, "scaling")?;
     // each queue's rate over the default's at each (N, density), measured side by side
     let others = ["cbt", "heap", "calendar"];
     let ratios: Vec<Vec<f64>> = points
@@ -220,7 +245,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     write_csv(
-        &args.out,
+        &args.common.out,
         "over_cbt4.csv",
         &["n", "density", "cbt", "heap", "calendar"],
         &ratios,
@@ -230,8 +255,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summary.input("n_max", n_max);
     summary.input("densities", args.densities.clone());
     summary.input("collisions_per_disk", args.collisions_per_disk);
-    summary.input("seed", args.seed);
-    summary.input("quick", args.quick);
+    summary.input("seed", args.common.seed);
+    summary.input("quick", args.common.quick);
     summary.run("wall_seconds", wall);
     summary.run("cores_per_run", 1);
     summary.run(
@@ -266,7 +291,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let log = (big.n as f64).ln() / 1000f64.ln();
         summary.run("cost_growth_over_log_n_growth_rho0.3", cost / log);
     }
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!("bench ({wall:.0} s):");
     for p in &points {
         println!(

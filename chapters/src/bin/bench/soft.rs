@@ -77,8 +77,12 @@ fn soft_run(
 }
 
 pub fn soft(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let n = if args.quick { 400 } else { 1000 };
-    let times = if args.quick { (1.0, 2.0) } else { (3.0, 15.0) };
+    let n = if args.common.quick { 400 } else { 1000 };
+    let times = if args.common.quick {
+        (1.0, 2.0)
+    } else {
+        (3.0, 15.0)
+    };
     let steepness = [12, 24, 48, 96];
     let steps = [0.01, 0.005, 0.002, 0.001, 0.0005];
     let clock = Instant::now();
@@ -86,13 +90,14 @@ pub fn soft(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let mut charts = Vec::new();
     for &density in &args.densities {
         // the hard-disk reference from the engine: Z from the virial, error from blocks
-        let (scene, disks) = exit_on_input_error(init::periodic_lattice_gas(n, density, args.seed));
+        let (scene, disks) =
+            exit_on_input_error(init::periodic_lattice_gas(n, density, args.common.seed));
         let mut sim: Simulation = exit_on_input_error(Simulation::new(&scene, &disks, Free, 1));
         sim.run_collisions(20 * n as u64, &mut ());
         let (mut zs, clock, t0) = (Vec::new(), Instant::now(), sim.time());
         for _ in 0..20 {
             let (w0, tb) = (sim.virial(), sim.time());
-            sim.run_collisions(if args.quick { 5 } else { 50 } * n as u64, &mut ());
+            sim.run_collisions(if args.common.quick { 5 } else { 50 } * n as u64, &mut ());
             zs.push(1.0 + (sim.virial() - w0) / (2.0 * (sim.time() - tb) * sim.kinetic_energy()));
         }
         let edmd_cost = clock.elapsed().as_secs_f64() / (sim.time() - t0);
@@ -101,7 +106,7 @@ pub fn soft(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         let runs: Vec<SoftRun> = steepness
             .iter()
             .flat_map(|&s| steps.iter().map(move |&dt| (s, dt)))
-            .map(|(s, dt)| soft_run(n, density, s, dt, times, args.seed))
+            .map(|(s, dt)| soft_run(n, density, s, dt, times, args.common.seed))
             .collect();
         let log = |x: f64| x.max(1e-12).log10();
         let mut series: Vec<Series> = steepness
@@ -166,18 +171,18 @@ pub fn soft(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             density, 0.0, 0.0, z_ref, z_ref, z_err, 0.0, edmd_cost, 1.0,
         ]);
     }
-    write_csv(&args.out, "soft.csv", &HEADER, &table)?;
+    write_csv(&args.common.out, "soft.csv", &HEADER, &table)?;
     let columns = charts.len().min(3);
-    Panels { charts, columns }.write(&args.out, "soft")?;
+    Panels { charts, columns }.write(&args.common.out, "soft")?;
     let mut summary = Summary::default();
     summary.input("soft", true);
     summary.input("n", n);
     summary.input("densities", args.densities.clone());
-    summary.input("seed", args.seed);
-    summary.input("quick", args.quick);
+    summary.input("seed", args.common.seed);
+    summary.input("quick", args.common.quick);
     summary.run("wall_seconds", clock.elapsed().as_secs_f64());
     summary.run("runs", table_json(&HEADER, &table));
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!(
         "wrote {} and soft.csv, soft.png (steepness 0 rows are the event-driven reference)",
         path.display()

@@ -27,8 +27,12 @@ const HEADER: [&str; 10] = [
 /// The sweep: list capacity (with the default cells) and cell side (with 12 slots), and the
 /// default grid itself (`parameter` 0, 1 and 2 in `sweep.csv`).
 pub fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let n = if args.quick { 2_000 } else { 10_000 };
-    let collisions = if args.quick { 100_000 } else { 2_000_000 };
+    let n = if args.common.quick { 2_000 } else { 10_000 };
+    let collisions = if args.common.quick {
+        100_000
+    } else {
+        2_000_000
+    };
     let capacities = [3usize, 4, 6, 8, 12, 16, 24];
     // requested sides; in a dilute gas the cap of 4N cells makes some grids coarser (at ρ_A = 0.05
     // and N = 10⁴, σ and 2σ both give 2σ × 2σ, 1.5σ gives 3σ × 1.5σ); the default grid
@@ -38,20 +42,20 @@ pub fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let mut rows = Vec::new();
     for &density in &args.densities {
         for &cap in &capacities {
-            let p = measure_tuned::<Cbt4>("cbt4", n, density, collisions, args.seed, |s| {
+            let p = measure_tuned::<Cbt4>("cbt4", n, density, collisions, args.common.seed, |s| {
                 s.list_capacity = cap
             });
             let p = exit_on_input_error(p);
             rows.push((0.0, cap as f64, p));
         }
         for &f in &factors {
-            let p = measure_tuned::<Cbt4>("cbt4", n, density, collisions, args.seed, |s| {
+            let p = measure_tuned::<Cbt4>("cbt4", n, density, collisions, args.common.seed, |s| {
                 s.cell_side = Some(f)
             });
             let p = exit_on_input_error(p);
             rows.push((1.0, f, p));
         }
-        let p = measure_tuned::<Cbt4>("cbt4", n, density, collisions, args.seed, |_| {});
+        let p = measure_tuned::<Cbt4>("cbt4", n, density, collisions, args.common.seed, |_| {});
         rows.push((2.0, 0.0, exit_on_input_error(p)));
     }
     let table: Vec<Vec<f64>> = rows
@@ -71,7 +75,7 @@ pub fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             ]
         })
         .collect();
-    write_csv(&args.out, "sweep.csv", &HEADER, &table)?;
+    write_csv(&args.common.out, "sweep.csv", &HEADER, &table)?;
     // a panel's points: the slots, or the cells as built by the square root of their area, in order
     let points = |kind: f64, density: Option<f64>| {
         let mut points: Vec<(f64, f64)> = rows
@@ -116,17 +120,17 @@ pub fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         ],
         columns: 2,
     }
-    .write(&args.out, "sweep")?;
+    .write(&args.common.out, "sweep")?;
     let mut summary = Summary::default();
     summary.input("sweep", true);
     summary.input("n", n);
     summary.input("densities", args.densities.clone());
     summary.input("collisions", collisions);
-    summary.input("seed", args.seed);
-    summary.input("quick", args.quick);
+    summary.input("seed", args.common.seed);
+    summary.input("quick", args.common.quick);
     summary.run("wall_seconds", clock.elapsed().as_secs_f64());
     summary.run("points", table_json(&HEADER, &table));
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!("bench --sweep, N = {n}:");
     for (kind, value, p) in &rows {
         let what = match *kind {

@@ -17,11 +17,12 @@
 //! studies of Figs 9–11 (ratio against C_t*, ρ̄_A and N).
 
 use chapters::checkpoint::{self, Resumable};
+use chapters::driver::{self, Common, Driver, RunResult, Study};
+use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use chapters::stationary::{collisions_in, measure_block, over, thermal_relaxation_time};
-use chapters::{exit_on_input_error, parse_args};
 use clap::{Parser, ValueEnum};
 use engine::hydrostatics::{Column, Profiles};
 use engine::mesh::{Block, Mesh};
@@ -113,36 +114,11 @@ struct Args {
     /// sweeps run by workflows/conduction-series) into one table and chart instead of running.
     #[arg(long, value_delimiter = ',', num_args = 1..)]
     merge: Vec<PathBuf>,
-    /// Seed of the first initial condition (the others follow it).
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/conduction")]
-    out: PathBuf,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
+    #[command(flatten)]
+    common: Common,
 }
 
-const PROGRAM: &str = "conduction";
-
-/// Flags that describe the run itself, which a resumed run takes from its checkpoint.
-const FIXED_BY_CHECKPOINT: [&str; 13] = [
-    "n", "density", "fr", "ct", "walls", "mesh", "relax", "measure", "runs", "blocks", "seed",
-    "quick", "fr_star",
-];
-
 fn check(args: &Args, state: &State) -> Result<(), InputError> {
-    if args.sweep.is_some() && (args.saving.checkpoint.is_some() || args.saving.resume.is_some()) {
-        return Err(InputError::Contradiction(
-            "checkpoint/resume: a --sweep runs many states; checkpoint single states".into(),
-        ));
-    }
-    checkpoint::refuse_fixed_flags::<Args>(
-        args.saving.resume.is_some(),
-        &FIXED_BY_CHECKPOINT,
-        "--collisions, --out and --checkpoint",
-    )?;
     state.check()?;
     if !(4..=200).contains(&args.mesh) {
         return Err(InputError::range(
@@ -176,59 +152,88 @@ fn check(args: &Args, state: &State) -> Result<(), InputError> {
     Ok(())
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = parse_args();
-    let base = State {
-        n: if args.quick { args.n.min(400) } else { args.n },
-        density: args.density,
-        fr: args.fr,
-        ct: args.ct,
-        walls: args.walls,
-    };
-    exit_on_input_error(check(&args, &base));
-    let fr_star = args.fr_star || args.sweep == Some(Sweep::Density);
-    let settle = |s: State| {
-        if fr_star {
-            with_fr_star(s, &args, args.seed)
+impl Args {
+    /// The state the flags describe (a reduced N with --quick).
+    fn base(&self) -> State {
+        State {
+            n: if self.common.quick {
+                self.n.min(400)
+            } else {
+                self.n
+            },
+            density: self.density,
+            fr: self.fr,
+            ct: self.ct,
+            walls: self.walls,
+        }
+    }
+}
+
+impl Study for Args {
+    const NAME: &'static str = "conduction";
+    const FIXED_BY_CHECKPOINT: &'static [&'static str] = &[
+        "n", "density", "fr", "ct", "walls", "mesh", "relax", "measure", "runs", "blocks", "seed",
+        "quick", "fr_star",
+    ];
+    const RESUME_ACCEPTS: &'static str = "--collisions, --out and --checkpoint";
+    fn common(&self) -> &Common {
+        &self.common
+    }
+    fn saving(&self) -> Option<&checkpoint::Flags> {
+        Some(&self.saving)
+    }
+    fn check(&self) -> Result<(), InputError> {
+        if self.sweep.is_some()
+            && (self.saving.checkpoint.is_some() || self.saving.resume.is_some())
+        {
+            return Err(InputError::Contradiction(
+                "checkpoint/resume: a --sweep runs many states; checkpoint single states".into(),
+            ));
+        }
+        check(self, &self.base())
+    }
+    fn run(&self, driver: &Driver) -> RunResult {
+        if !self.merge.is_empty() {
+            let sweep = self.sweep.ok_or_else(|| {
+                InputError::Contradiction(
+                    "--merge needs --sweep ct|density|n, the series the folders hold".into(),
+                )
+            })?;
+            return merge(sweep, &self.merge, driver.out());
+        }
+        match self.sweep {
+            None => {
+                let (o, plan) = checkpointed_study(self.base(), self, driver)?;
+                write_state(&o, plan, self, driver)
+            }
+            Some(sweep) => sweep_study(sweep, self, driver),
+        }
+    }
+}
+
+fn main() {
+    driver::main::<Args>()
+}
+
+/// The states of a sweep, each over its initial conditions, in parallel.
+fn sweep_study(sweep: Sweep, args: &Args, driver: &Driver) -> RunResult {
+    let mut states = sweep_states(sweep, args.base(), &args.values)?;
+    if driver.quick() {
+        for s in &mut states {
+            s.n = s.n.min(400);
+        }
+    }
+    for s in &states {
+        check(args, s)?;
+    }
+    let fr_star = args.fr_star || sweep == Sweep::Density;
+    let outcomes = driver.sweep(&states, "states", |&s| {
+        let s = if fr_star {
+            with_fr_star(s, args, driver.seed())
         } else {
             s
-        }
-    };
-    if !args.merge.is_empty() {
-        let sweep = exit_on_input_error(args.sweep.ok_or_else(|| {
-            InputError::Contradiction(
-                "--merge needs --sweep ct|density|n, the series the folders hold".into(),
-            )
-        }));
-        return merge(sweep, &args.merge, &args.out);
-    }
-    match args.sweep {
-        None => {
-            let (o, plan) = checkpointed_study(base, &args);
-            write_state(&o, plan, &args)
-        }
-        Some(sweep) => {
-            let mut states = exit_on_input_error(sweep_states(sweep, base, &args.values));
-            if args.quick {
-                for s in &mut states {
-                    s.n = s.n.min(400);
-                }
-            }
-            for s in &states {
-                exit_on_input_error(check(&args, s));
-            }
-            let bar = chapters::progress::steps(states.len() as u64, "states", args.saving.quiet);
-            let outcomes: Vec<Outcome> = states
-                .iter()
-                .map(|&s| {
-                    let s = settle(s);
-                    let o = study(s, plan_for(&s, &args), &args, args.seed);
-                    bar.inc(1);
-                    o
-                })
-                .collect();
-            bar.finish_and_clear();
-            write_sweep(sweep, &outcomes, &args, plan_for(&states[0], &args))
-        }
-    }
+        };
+        study(s, plan_for(&s, args), args, driver.seed())
+    });
+    write_sweep(sweep, &outcomes, args, driver, plan_for(&states[0], args))
 }

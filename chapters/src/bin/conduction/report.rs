@@ -2,12 +2,8 @@
 //! summary and its figures.
 use super::*;
 
-pub(crate) fn write_state(
-    o: &Outcome,
-    plan: Plan,
-    args: &Args,
-) -> Result<(), Box<dyn std::error::Error>> {
-    let dir = &args.out;
+pub(crate) fn write_state(o: &Outcome, plan: Plan, args: &Args, driver: &Driver) -> RunResult {
+    let dir = driver.out();
     let grid = o.blocks[0].grid;
     let m = grid.cells[1];
     let inner = 1..grid.cells[0] - 1;
@@ -21,7 +17,7 @@ pub(crate) fn write_state(
             mean_stderr(&v).0 * grid.h(1)
         })
         .sum();
-    let (ns, ns_rows) = exit_on_input_error(o.navier_stokes(bulk_content));
+    let (ns, ns_rows) = o.navier_stokes(bulk_content)?;
     // Fig. 8: row profiles, with the equation-of-state ratio p/(n H(ρ_A) T) per block, over the
     // columns away from the side walls (whose cells hold the walls' own density layers, and have no
     // collisional momentum flux through their wall face)
@@ -178,7 +174,7 @@ pub(crate) fn write_state(
     }
     .write(dir, "relaxation")?;
 
-    let mut summary = Summary::default();
+    let mut summary = driver.summary();
     inputs(&mut summary, args, &o.state, plan);
     run_facts(&mut summary, &[o]);
     summary.run("tau", o.state.tau());
@@ -287,7 +283,7 @@ pub(crate) fn write_state(
             ),
         );
     }
-    let path = summary.write(dir)?;
+    let path = driver.write_summary(&summary)?;
     let (kr, dtr) = (o.k_ratio(), o.dt_ratio());
     println!(
         "conduction, N = {}, ρ̄_A = {}, Fr = {:.3}, C_t = {}: {} runs, {} collisions in {:.1} s",
@@ -349,8 +345,6 @@ pub(crate) fn inputs(s: &mut Summary, args: &Args, state: &State, plan: Plan) {
     s.input("collisions_per_run", plan.per_block * plan.blocks as u64);
     s.input("runs", args.runs);
     s.input("blocks", args.blocks);
-    s.input("seed", args.seed);
-    s.input("quick", args.quick);
 }
 
 pub(crate) fn run_facts(s: &mut Summary, outcomes: &[&Outcome]) {

@@ -2,30 +2,31 @@
 //! states of a sweep.
 use super::*;
 
-/// Runs `runs` independent initial conditions of `state` in parallel.
 /// One state, its initial conditions advanced under a checkpoint session: new, or resumed from
 /// `--resume` and measured up to `--collisions` per initial condition in blocks of the saved size.
-pub(crate) fn checkpointed_study(base: State, args: &Args) -> (Outcome, Plan) {
-    let session = args.saving.session(PROGRAM, &args.out);
-    let ((state, mut plan), mut runs): ((State, Plan), Vec<Initial>) = match &args.saving.resume {
-        Some(file) => exit_on_input_error(session.resume(file)),
-        None => {
-            let state = if args.fr_star {
-                with_fr_star(base, args, args.seed)
-            } else {
-                base
-            };
-            let plan = plan_for(&state, args);
-            let runs = (0..args.runs as u64)
-                .map(|k| Initial::new(&state, plan, args.mesh, args.seed + k))
-                .collect();
-            ((state, plan), runs)
-        }
-    };
-    if let (Some(_), Some(c)) = (&args.saving.resume, args.collisions) {
+pub(crate) fn checkpointed_study(
+    base: State,
+    args: &Args,
+    driver: &Driver,
+) -> Result<(Outcome, Plan), Box<dyn std::error::Error>> {
+    let resumed = driver.resumed::<(State, Plan), Initial>();
+    let resuming = resumed.is_some();
+    let ((state, mut plan), mut runs) = resumed.unwrap_or_else(|| {
+        let state = if args.fr_star {
+            with_fr_star(base, args, driver.seed())
+        } else {
+            base
+        };
+        let plan = plan_for(&state, args);
+        let runs = (0..args.runs as u64)
+            .map(|k| Initial::new(&state, plan, args.mesh, driver.seed() + k))
+            .collect();
+        ((state, plan), runs)
+    });
+    if let (true, Some(c)) = (resuming, args.collisions) {
         let blocks = (c / plan.per_block) as usize;
         if blocks < plan.blocks {
-            exit_on_input_error::<(), _>(Err(InputError::range(
+            return Err(Box::new(InputError::range(
                 "collisions",
                 c,
                 format!(
@@ -41,11 +42,11 @@ pub(crate) fn checkpointed_study(base: State, args: &Args) -> (Outcome, Plan) {
             r.measure_blocks(blocks);
         }
     }
-    let runs = exit_on_input_error(session.run(&(state, plan), runs));
-    (
+    let runs = driver.advance(&(state, plan), runs)?;
+    Ok((
         Outcome::new(state, runs.into_iter().map(Initial::finish).collect()),
         plan,
-    )
+    ))
 }
 
 pub(crate) fn study(state: State, plan: Plan, args: &Args, seed: u64) -> Outcome {
@@ -73,7 +74,7 @@ pub(crate) fn with_fr_star(state: State, args: &Args, seed: u64) -> State {
 
 pub(crate) fn plan_for(state: &State, args: &Args) -> Plan {
     let tau = state.tau();
-    let (relax, measure) = if args.quick {
+    let (relax, measure) = if args.common.quick {
         (args.relax.min(5.0), args.measure.min(20.0))
     } else {
         (args.relax, args.measure)

@@ -66,12 +66,13 @@ pub(crate) fn write_sweep(
     sweep: Sweep,
     outcomes: &[Outcome],
     args: &Args,
+    driver: &Driver,
     plan0: Plan,
-) -> Result<(), Box<dyn std::error::Error>> {
-    let dir = &args.out;
+) -> RunResult {
+    let dir = driver.out();
     let mut rows: Vec<Vec<f64>> = outcomes.iter().map(sweep_row).collect();
     let k_ratio = write_sweep_table(sweep, &mut rows, dir)?;
-    let mut summary = Summary::default();
+    let mut summary = driver.summary();
     inputs(&mut summary, args, &outcomes[0].state, plan0);
     summary.input("sweep", format!("{sweep:?}").to_lowercase());
     summary.input(
@@ -83,7 +84,7 @@ pub(crate) fn write_sweep(
     let refs: Vec<&Outcome> = outcomes.iter().collect();
     run_facts(&mut summary, &refs);
     summary.result("k_ratio", k_ratio);
-    summary.write(dir)?;
+    driver.write_summary(&summary)?;
     println!(
         "conduction sweep over {}:",
         format!("{sweep:?}").to_lowercase()
@@ -130,9 +131,9 @@ pub(crate) fn merge(
                 "a conduction sweep's folder, with a sweep.csv".into(),
             ))
         });
-        for row in exit_on_input_error(table) {
+        for row in table? {
             if row.len() != SWEEP_COLUMNS.len() {
-                exit_on_input_error::<(), _>(Err(refuse(format!(
+                return Err(Box::new(refuse(format!(
                     "a sweep.csv of {} columns",
                     SWEEP_COLUMNS.len()
                 ))));

@@ -30,7 +30,7 @@ pub(crate) fn histogram(c: &[f64], bins: usize) -> Vec<(f64, f64)> {
 }
 
 pub(crate) fn figure12(runs: &[Run], args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let dir = &args.out;
+    let dir = &args.common.out;
     let rows: Vec<Vec<f64>> = runs
         .iter()
         .flat_map(|r| {
@@ -185,8 +185,8 @@ pub(crate) fn inputs(s: &mut Summary, args: &Args, state: &State) {
     s.input("sides", format!("{:?}", state.sides).to_lowercase());
     s.input("j", j_factor(state.density));
     s.input("cycle", args.cycle);
-    s.input("seed", args.seed);
-    s.input("quick", args.quick);
+    s.input("seed", args.common.seed);
+    s.input("quick", args.common.quick);
     s.input("onset", args.onset);
 }
 

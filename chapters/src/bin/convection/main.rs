@@ -14,11 +14,12 @@
 //! run by the notes' sign-change rule and fits C² against Ra for Ra_c (eq 96).
 
 use chapters::checkpoint::{self, Resumable};
+use chapters::driver::{self, Common, Driver, RunResult, Study};
+use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells};
 use chapters::output::{Headline, Summary, read_summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use chapters::stationary::{measure_block, thermal_relaxation_time};
-use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::mesh::{Block, Mesh};
 use engine::stats::{line_fit, mean_stderr};
@@ -86,76 +87,111 @@ struct Args {
     /// Initial conditions per Ra with --onset.
     #[arg(long, default_value_t = 3)]
     runs: usize,
-    /// Seed of the first initial condition.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/convection")]
-    out: PathBuf,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
+    #[command(flatten)]
+    common: Common,
     #[command(flatten)]
     saving: checkpoint::Flags,
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = parse_args();
-    if !args.merge.is_empty() {
-        return merge(&args.merge, &args);
+impl Args {
+    /// The state the flags describe (a reduced N with --quick), at the first Ra.
+    fn base(&self) -> State {
+        State {
+            n: if self.common.quick {
+                self.n.min(400)
+            } else {
+                self.n
+            },
+            density: self.density,
+            ra: self.ra.first().copied().unwrap_or(default_ras(self)[0]),
+            fr: self.fr,
+            sides: self.sides,
+        }
     }
-    let base = State {
-        n: if args.quick { args.n.min(400) } else { args.n },
-        density: args.density,
-        ra: args.ra.first().copied().unwrap_or(default_ras(&args)[0]),
-        fr: args.fr,
-        sides: args.sides,
-    };
-    exit_on_input_error(base.check());
-    if !(1_000..=100_000_000).contains(&args.cycle) {
-        exit_on_input_error::<(), _>(Err(InputError::range(
-            "cycle",
-            args.cycle,
-            "1000 … 10⁸ collisions",
-        )));
+}
+
+impl Study for Args {
+    const NAME: &'static str = "convection";
+    const FIXED_BY_CHECKPOINT: &'static [&'static str] = &[
+        "n",
+        "density",
+        "ra",
+        "fr",
+        "sides",
+        "onset",
+        "relax",
+        "collisions",
+        "cycle",
+        "runs",
+        "seed",
+        "quick",
+    ];
+    fn common(&self) -> &Common {
+        &self.common
     }
-    if !(1..=64).contains(&args.runs) {
-        exit_on_input_error::<(), _>(Err(InputError::range("runs", args.runs, "1 … 64")));
+    fn saving(&self) -> Option<&checkpoint::Flags> {
+        Some(&self.saving)
     }
-    if args.collisions.is_some_and(|c| c < 4 * args.cycle) {
-        exit_on_input_error::<(), _>(Err(InputError::range(
-            "collisions",
-            args.collisions.unwrap_or(0),
-            format!("≥ 4 cycles = {}", 4 * args.cycle),
-        )));
+    fn check(&self) -> Result<(), InputError> {
+        if !self.merge.is_empty() {
+            return Ok(());
+        }
+        self.base().check()?;
+        if !(1_000..=100_000_000).contains(&self.cycle) {
+            return Err(InputError::range(
+                "cycle",
+                self.cycle,
+                "1000 … 10⁸ collisions",
+            ));
+        }
+        if !(1..=64).contains(&self.runs) {
+            return Err(InputError::range("runs", self.runs, "1 … 64"));
+        }
+        if self.collisions.is_some_and(|c| c < 4 * self.cycle) {
+            return Err(InputError::range(
+                "collisions",
+                self.collisions.unwrap_or(0),
+                format!("≥ 4 cycles = {}", 4 * self.cycle),
+            ));
+        }
+        Ok(())
     }
-    let (session, saved) =
-        args.saving
-            .start::<Args, Context, Run>(PROGRAM, &args.out, &FIXED_BY_CHECKPOINT);
-    let (context, runs) = saved.unwrap_or_else(|| {
-        let context = new_context(&args, base);
-        let runs = context.runs(args.seed);
-        (context, runs)
-    });
-    if !args.onset && !args.map && args.saving.resume.is_none() {
-        let b = context.base;
-        println!(
-            "convection, N = {}, ρ_A = {}, Fr = {}: J = {:.4}, relaxation τ = {:.0}",
-            b.n,
-            b.density,
-            b.fr,
-            j_factor(b.density),
-            thermal_relaxation_time(b.side(), b.density, 1.0 - 0.5 * b.delta_t())
-        );
+    fn run(&self, driver: &Driver) -> RunResult {
+        if !self.merge.is_empty() {
+            return merge(&self.merge, self);
+        }
+        let (context, runs) = match driver.resumed::<Context, Run>() {
+            Some(saved) => saved,
+            None => {
+                let context = new_context(self, self.base())?;
+                let runs = context.runs(driver.seed());
+                let b = context.base;
+                if !self.onset && !self.map {
+                    println!(
+                        "convection, N = {}, ρ_A = {}, Fr = {}: J = {:.4}, relaxation τ = {:.0}",
+                        b.n,
+                        b.density,
+                        b.fr,
+                        j_factor(b.density),
+                        thermal_relaxation_time(b.side(), b.density, 1.0 - 0.5 * b.delta_t())
+                    );
+                }
+                (context, runs)
+            }
+        };
+        let clock = Instant::now();
+        let runs = driver.advance(&context, runs)?;
+        let wall = clock.elapsed().as_secs_f64();
+        match context.mode {
+            Mode::Onset => onset(&context, &runs, self, wall),
+            Mode::Map => map(&context, &runs, self, wall),
+            Mode::Fig12 => figure12(&runs, self),
+        }
     }
-    let clock = Instant::now();
-    let runs = exit_on_input_error(session.run(&context, runs));
-    let wall = clock.elapsed().as_secs_f64();
-    match context.mode {
-        Mode::Onset => onset(&context, &runs, &args, wall),
-        Mode::Map => map(&context, &runs, &args, wall),
-        Mode::Fig12 => figure12(&runs, &args),
-    }
+}
+
+fn main() {
+    driver::main::<Args>()
 }
 
 /// Which study a set of runs belongs to.
@@ -206,7 +242,7 @@ impl Context {
     }
 }
 
-fn new_context(args: &Args, base: State) -> Context {
+fn new_context(args: &Args, base: State) -> Result<Context, InputError> {
     let mode = if args.map {
         Mode::Map
     } else if args.onset {
@@ -223,7 +259,9 @@ fn new_context(args: &Args, base: State) -> Context {
             10_000_000,
         ),
         // the plane of §5.1: Ra 300 … 2400 and Fr 0.5 … 1.7, shorter runs
-        Mode::Map if args.quick => (vec![150.0, 450.0], vec![0.7, 1.3], 2, 500_000, 1_000_000),
+        Mode::Map if args.common.quick => {
+            (vec![150.0, 450.0], vec![0.7, 1.3], 2, 500_000, 1_000_000)
+        }
         Mode::Map => (
             (1..=8).map(|k| 300.0 * k as f64).collect(),
             vec![0.5, 0.8, 1.1, 1.4, 1.7],
@@ -238,15 +276,15 @@ fn new_context(args: &Args, base: State) -> Context {
     };
     if mode != Mode::Map {
         for &ra in &ras {
-            exit_on_input_error(State { ra, ..base }.check());
+            State { ra, ..base }.check()?;
         }
     }
-    let quick = if args.quick {
+    let quick = if args.common.quick {
         (500_000, 1_000_000)
     } else {
         (relax, measured)
     };
-    Context {
+    Ok(Context {
         base,
         plan: Plan {
             relax: args.relax.unwrap_or(quick.0),
@@ -258,26 +296,8 @@ fn new_context(args: &Args, base: State) -> Context {
         frs,
         runs_per_ra,
         mode,
-    }
+    })
 }
-
-const PROGRAM: &str = "convection";
-
-/// Flags that describe the runs, which a resumed set takes from its checkpoint.
-const FIXED_BY_CHECKPOINT: [&str; 12] = [
-    "n",
-    "density",
-    "ra",
-    "fr",
-    "sides",
-    "onset",
-    "relax",
-    "collisions",
-    "cycle",
-    "runs",
-    "seed",
-    "quick",
-];
 
 #[cfg(test)]
 mod tests {

@@ -6,7 +6,7 @@ use super::*;
 /// 1230, so the pair is 1700 (three initial conditions out of three keep their sign) and 1250 (one of
 /// three). With `--quick` (N = 400, which cannot reach them), two below that system's largest Ra.
 pub(crate) fn default_ras(args: &Args) -> Vec<f64> {
-    if args.quick {
+    if args.common.quick {
         vec![550.0, 350.0]
     } else {
         vec![1700.0, 1250.0]
@@ -34,7 +34,7 @@ pub(crate) fn map(
             vec![s.ra, s.fr, kept as f64, rs.len() as f64, c2]
         })
         .collect();
-    write_map(&c.base, &rows, &args.out)?;
+    write_map(&c.base, &rows, &args.common.out)?;
     let mut summary = Summary::default();
     inputs(&mut summary, args, &c.base);
     summary.input("ra", c.ras.clone());
@@ -42,7 +42,7 @@ pub(crate) fn map(
     summary.input("runs_per_point", c.runs_per_ra);
     costs(&mut summary, runs);
     summary.run("wall_seconds", wall);
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!(
         "convection map, N = {}, ρ_A = {}: {} states in {wall:.0} s",
         c.base.n,
@@ -182,7 +182,7 @@ pub(crate) fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::er
         // Ra by Ra, initial conditions in seed order, as the one-process onset runs them
         onset_runs.sort_by(|a, b| a.1.ra.total_cmp(&b.1.ra).then(a.0.cmp(&b.0)));
         let runs: Vec<OnsetRun> = onset_runs.into_iter().map(|(_, r)| r).collect();
-        let (per_ra, (rc, rc_err)) = onset_tables(&base, &runs, &args.out)?;
+        let (per_ra, (rc, rc_err)) = onset_tables(&base, &runs, &args.common.out)?;
         let mut summary = Summary::default();
         summary.input("merged_runs", dirs.len());
         summary.input("n", base.n);
@@ -193,7 +193,7 @@ pub(crate) fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::er
             "merged from single runs; their costs are in their own summaries",
         );
         onset_headlines(&mut summary, rc, rc_err);
-        let path = summary.write(&args.out)?;
+        let path = summary.write(&args.common.out)?;
         println!(
             "merged {} runs into the onset at {} Ra values: Ra_c = {rc:.0} ± {rc_err:.0}; wrote {} and onset.csv, onset.png",
             runs.len(),
@@ -214,7 +214,7 @@ pub(crate) fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::er
             vec![ra, fr, kept as f64, ps.len() as f64, c2]
         })
         .collect();
-    write_map(&base, &rows, &args.out)?;
+    write_map(&base, &rows, &args.common.out)?;
     let mut summary = Summary::default();
     summary.input("merged_runs", dirs.len());
     summary.input("n", base.n);
@@ -223,7 +223,7 @@ pub(crate) fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::er
         "note",
         "merged from single runs; their costs are in their own summaries",
     );
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!(
         "merged {} runs into {} states; wrote {} and map.csv, map.png",
         dirs.len(),

@@ -41,7 +41,7 @@ pub(crate) fn onset_fit(points: &[(f64, f64, f64)]) -> (f64, f64, f64, f64) {
 pub(crate) fn onset_ras(args: &Args) -> Vec<f64> {
     if !args.ra.is_empty() {
         args.ra.clone()
-    } else if args.quick {
+    } else if args.common.quick {
         vec![150.0, 300.0, 450.0]
     } else {
         (0..30).map(|k| 300.0 + 50.0 * k as f64).collect()
@@ -77,7 +77,7 @@ pub(crate) fn onset(
     let (base, ras) = (c.base, &c.ras);
     let (relax, collisions) = (c.plan.relax, c.plan.collisions);
     let points: Vec<OnsetRun> = runs.iter().map(OnsetRun::of).collect();
-    let (per_ra, (rc, rc_err)) = onset_tables(&base, &points, &args.out)?;
+    let (per_ra, (rc, rc_err)) = onset_tables(&base, &points, &args.common.out)?;
     let ob = 8.0 * PI.powi(4);
     let mut summary = Summary::default();
     inputs(&mut summary, args, &base);
@@ -88,7 +88,7 @@ pub(crate) fn onset(
     costs(&mut summary, runs);
     summary.run("wall_seconds", wall);
     onset_headlines(&mut summary, rc, rc_err);
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!(
         "convection onset at Fr = {}, N = {}, ρ_A = {}: {} runs, {} collisions in {:.0} s on {} threads",
         base.fr,

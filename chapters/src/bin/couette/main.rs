@@ -13,14 +13,15 @@
 //! are the theory's profiles beside the measured ones, and γ(y) = τ v_x' (eq 98) is measured row by
 //! row. `--sweep` adds the notes' v₀ series 0.25 … 128 for the non-linear law ξ(γ) against Newton's.
 
-use chapters::checkpoint::{self, CheckpointError, Session};
+use chapters::checkpoint;
+use chapters::driver::{self, Common, Driver, RunResult, Stages, Study};
+use chapters::exit_on_input_error;
 use chapters::fields::write_profile;
 use chapters::output::{Headline, Summary, read_summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Series};
 use chapters::stationary::{
     MeshRun, Stage, check_schedule, collisions_in, over, thermal_relaxation_time,
 };
-use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::Fields;
 use engine::grad_couette::{self as grad, TemperatureProfile};
@@ -81,70 +82,71 @@ struct Args {
     /// Blocks per initial condition, for the error bars.
     #[arg(long, default_value_t = 20)]
     blocks: usize,
-    /// Seed of the first initial condition (the others follow it).
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/couette")]
-    out: PathBuf,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
     /// Merge the output folders of single runs into sweep.csv and the ξ(γ) chart instead of
     /// running (comma separated; the workflow in workflows/couette-sweep does this).
     #[arg(long, value_delimiter = ',', num_args = 1..)]
     merge: Vec<PathBuf>,
     #[command(flatten)]
+    common: Common,
+    #[command(flatten)]
     saving: checkpoint::Flags,
 }
 
-fn check(args: &Args) -> Result<(), InputError> {
-    if args.n.is_empty() || args.n.len() > 8 {
-        return Err(InputError::range("n", args.n.len(), "1 … 8 values"));
+impl Study for Args {
+    const NAME: &'static str = "couette";
+    const FIXED_BY_CHECKPOINT: &'static [&'static str] = &[
+        "n",
+        "density",
+        "v0",
+        "sweep",
+        "same_strain",
+        "mesh",
+        "relax",
+        "measure",
+        "collisions",
+        "runs",
+        "blocks",
+        "seed",
+        "quick",
+    ];
+    fn common(&self) -> &Common {
+        &self.common
     }
-    check_schedule(
-        args.runs,
-        args.blocks,
-        args.relax,
-        args.measure,
-        args.collisions,
-    )
+    fn saving(&self) -> Option<&checkpoint::Flags> {
+        Some(&self.saving)
+    }
+    fn check(&self) -> Result<(), InputError> {
+        if !self.merge.is_empty() {
+            return Ok(());
+        }
+        if self.n.is_empty() || self.n.len() > 8 {
+            return Err(InputError::range("n", self.n.len(), "1 … 8 values"));
+        }
+        check_schedule(
+            self.runs,
+            self.blocks,
+            self.relax,
+            self.measure,
+            self.collisions,
+        )
+    }
+    fn run(&self, driver: &Driver) -> RunResult {
+        if self.merge.is_empty() {
+            study(self, driver)
+        } else {
+            merge(&self.merge, driver.out())
+        }
+    }
 }
 
-const PROGRAM: &str = "couette";
+fn main() {
+    driver::main::<Args>()
+}
 
-/// Flags that describe the runs, which a resumed computation takes from its checkpoint.
-const FIXED_BY_CHECKPOINT: [&str; 13] = [
-    "n",
-    "density",
-    "v0",
-    "sweep",
-    "same_strain",
-    "mesh",
-    "relax",
-    "measure",
-    "collisions",
-    "runs",
-    "blocks",
-    "seed",
-    "quick",
-];
-
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = parse_args();
-    if !args.merge.is_empty() {
-        return merge(&args.merge, &args.out);
-    }
-    exit_on_input_error(check(&args));
-    let (session, saved) =
-        args.saving
-            .start::<Args, Progress, MeshRun>(PROGRAM, &args.out, &FIXED_BY_CHECKPOINT);
-    let (progress, pending) = match saved {
-        Some((p, runs)) => (p, Some(runs)),
-        None => (new_progress(&args), None),
-    };
+/// The states, each over its initial conditions, analysed and reported.
+fn study(args: &Args, driver: &Driver) -> RunResult {
     let clock = Instant::now();
-    let progress = exit_on_input_error(progress.finish(&session, pending));
+    let progress = driver.run_stages(|| new_progress(args))?;
     let wall = clock.elapsed().as_secs_f64();
     let plans = progress.plans.clone();
     let analyses: Vec<Analysis> = progress
@@ -155,7 +157,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .collect();
     let main = &analyses[0];
     let c = main.channel;
-    let mut summary = Summary::default();
+    let mut summary = driver.summary();
     summary.input("n", c.n);
     summary.input(
         "all_n",
@@ -172,7 +174,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summary.input("runs", progress.runs);
     summary.input("blocks", plans[0].blocks);
     summary.input("seed", progress.seed);
-    summary.input("quick", args.quick);
     summary.input("side", c.side());
     summary.input("mean_free_path", c.mean_free_path());
     summary.input("epsilon", c.epsilon());
@@ -197,9 +198,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summarize(&mut summary, main);
     for (k, a) in analyses.iter().enumerate() {
         let dir = if k == 0 {
-            args.out.clone()
+            driver.out().to_path_buf()
         } else {
-            args.out
+            driver
+                .out()
                 .join(format!("n{}-v0-{}", a.channel.n, a.channel.v0))
         };
         // the other systems at this state's wall speed, or at its strain with --same-strain
@@ -230,9 +232,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     if analyses.len() > 1 {
-        write_sweep(analyses.iter().map(sweep_row).collect(), &args.out)?;
+        write_sweep(analyses.iter().map(sweep_row).collect(), &driver.out())?;
     }
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&driver.out())?;
     println!(
         "{} collisions in {:.1} s ({:.2e} per CPU second); wrote {} and profiles.csv, plots",
         total.collisions,

@@ -121,13 +121,14 @@ pub(crate) fn merge(dirs: &[PathBuf], out: &Path) -> Result<(), Box<dyn std::err
     let mut rows: Vec<Vec<f64>> = Vec::new();
     for dir in dirs {
         if let Some(table) = read_table(dir, "sweep.csv") {
-            rows.extend(exit_on_input_error(table));
+            rows.extend(table?);
             continue;
         }
-        let s = exit_on_input_error(read_summary(dir));
-        rows.push(exit_on_input_error(sweep_row_from_summary(&s).ok_or_else(
-            || InputError::range("merge", dir.display(), "a couette summary"),
-        )));
+        let s = read_summary(dir)?;
+        rows.push(
+            sweep_row_from_summary(&s)
+                .ok_or_else(|| InputError::range("merge", dir.display(), "a couette summary"))?,
+        );
     }
     let count = rows.len();
     write_sweep(rows, out)?;

@@ -137,31 +137,26 @@ pub(crate) struct Progress {
     pub(crate) done: Vec<Stage>,
 }
 
-impl Progress {
-    pub(crate) fn finish(
-        mut self,
-        session: &Session,
-        mut pending: Option<Vec<MeshRun>>,
-    ) -> Result<Self, CheckpointError> {
-        while self.done.len() < self.channels.len() {
-            let k = self.done.len();
-            let (channel, plan) = (self.channels[k], self.plans[k]);
-            let seed = self.seed + 1000 * k as u64;
-            let runs = pending.take().unwrap_or_else(|| {
-                (0..self.runs as u64)
-                    .map(|r| channel.run(plan, seed + r))
-                    .collect()
-            });
-            let runs = session.run(&self, runs)?;
-            self.done.push(Stage::pool(&runs));
-        }
-        Ok(self)
+impl Stages for Progress {
+    type Run = MeshRun;
+    fn next_runs(&self) -> Option<Vec<MeshRun>> {
+        let k = self.done.len();
+        let (channel, plan) = (self.channels.get(k)?, self.plans[k]);
+        let seed = self.seed + 1000 * k as u64;
+        Some(
+            (0..self.runs as u64)
+                .map(|r| channel.run(plan, seed + r))
+                .collect(),
+        )
+    }
+    fn record(&mut self, runs: Vec<MeshRun>) {
+        self.done.push(Stage::pool(&runs));
     }
 }
 
 pub(crate) fn plan_for(channel: &Channel, args: &Args) -> Plan {
     let tau = channel.tau();
-    let (relax, measure) = if args.quick {
+    let (relax, measure) = if args.common.quick {
         (args.relax.min(2.0), args.measure.min(4.0))
     } else {
         (args.relax, args.measure)
@@ -182,7 +177,7 @@ pub(crate) fn notes_gamma(c: &Channel) -> Option<f64> {
         .then_some(0.0669)
 }
 
-pub(crate) fn new_progress(args: &Args) -> Progress {
+pub(crate) fn new_progress(args: &Args) -> Result<Progress, InputError> {
     let mut v0s = vec![args.v0];
     if args.sweep {
         v0s.extend(SWEEP.iter().filter(|&&v| v != args.v0));
@@ -196,21 +191,16 @@ pub(crate) fn new_progress(args: &Args) -> Progress {
             1.0
         };
         for &v0 in &v0s {
-            channels.push(exit_on_input_error(Channel::new(
-                n,
-                args.density,
-                scale * v0,
-                args.mesh,
-            )));
+            channels.push(Channel::new(n, args.density, scale * v0, args.mesh)?);
         }
     }
-    Progress {
+    Ok(Progress {
         plans: channels.iter().map(|c| plan_for(c, args)).collect(),
         channels,
         sweep: args.sweep,
         same_strain: args.same_strain,
         runs: args.runs,
-        seed: args.seed,
+        seed: args.common.seed,
         done: Vec::new(),
-    }
+    })
 }

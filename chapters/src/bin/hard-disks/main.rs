@@ -10,7 +10,7 @@
 //! `--sweep` measures the equation of state over ρ_A = 0.05 … 0.70 in parallel.
 
 use chapters::checkpoint;
-use chapters::exit_on_input_error;
+use chapters::driver::{self, Common, Driver, RunResult, Study};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
 use clap::Parser;
@@ -19,9 +19,7 @@ use engine::{
     Counters, Free, InputError, Observer, Particle, Simulation, SpeedHistogram, Walls, init, theory,
 };
 use rand::SeedableRng;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::path::PathBuf;
 use std::time::Instant;
 
 mod report;
@@ -51,50 +49,49 @@ struct Args {
     /// Blocks for the error bars.
     #[arg(long, default_value_t = 20)]
     blocks: usize,
-    /// Seed of the initial state.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/hard-disks")]
-    out: PathBuf,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
     /// Measure the equation of state over ρ_A = 0.05 … 0.70.
     #[arg(long)]
     sweep: bool,
     #[command(flatten)]
+    common: Common,
+    #[command(flatten)]
     saving: checkpoint::Flags,
 }
 
-const PROGRAM: &str = "hard-disks";
+impl Study for Args {
+    const NAME: &'static str = "hard-disks";
+    const FIXED_BY_CHECKPOINT: &'static [&'static str] =
+        &["n", "density", "relax", "blocks", "seed", "quick"];
+    const RESUME_ACCEPTS: &'static str = "--collisions (the new total), --out and --checkpoint";
 
-/// Flags that describe the run itself, which a resumed run takes from its checkpoint.
-const FIXED_BY_CHECKPOINT: [&str; 6] = ["n", "density", "relax", "blocks", "seed", "quick"];
-
-fn check_checkpointing(args: &Args) -> Result<(), InputError> {
-    if args.sweep && (args.saving.checkpoint.is_some() || args.saving.resume.is_some()) {
-        return Err(InputError::Contradiction(
-            "checkpoint/resume: a --sweep runs many states at once; checkpoint single runs".into(),
-        ));
+    fn common(&self) -> &Common {
+        &self.common
     }
-    checkpoint::refuse_fixed_flags::<Args>(
-        args.saving.resume.is_some(),
-        &FIXED_BY_CHECKPOINT,
-        "--collisions (the new total), --out and --checkpoint",
-    )
+    fn saving(&self) -> Option<&checkpoint::Flags> {
+        Some(&self.saving)
+    }
+    fn check(&self) -> Result<(), InputError> {
+        if self.sweep && (self.saving.checkpoint.is_some() || self.saving.resume.is_some()) {
+            return Err(InputError::Contradiction(
+                "checkpoint/resume: a --sweep runs many states at once; checkpoint single runs"
+                    .into(),
+            ));
+        }
+        Params::from(self)?;
+        init::check_density(self.density)
+    }
+    fn run(&self, driver: &Driver) -> RunResult {
+        let p = Params::from(self)?;
+        // The output helpers create `--out` on their first write, after the run: a refused input
+        // leaves nothing behind.
+        if self.sweep {
+            sweep(self, driver, p)
+        } else {
+            single(self, driver, p)
+        }
+    }
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = chapters::parse_args();
-    exit_on_input_error(check_checkpointing(&args));
-    let p = exit_on_input_error(Params::from(&args));
-    exit_on_input_error(init::check_density(args.density));
-    // The output helpers create `--out` on their first write, after the run: a refused input leaves
-    // nothing behind.
-    if args.sweep {
-        sweep(&args, p)
-    } else {
-        single(&args, p)
-    }
+fn main() {
+    driver::main::<Args>()
 }

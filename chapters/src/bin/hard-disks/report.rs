@@ -45,20 +45,16 @@ pub(crate) fn run_facts(summary: &mut Summary, states: &[State]) {
 
 /// The run of a single state: new, or resumed from a checkpoint and extended to `--collisions`;
 /// saved at the end with `--checkpoint`, or on Ctrl-C ([`checkpoint::Session`]).
-pub(crate) fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
-    let session = args.saving.session(PROGRAM, &args.out);
-    let mut run = match &args.saving.resume {
-        Some(file) => {
-            let ((), mut saved): ((), Vec<Run>) = exit_on_input_error(session.resume(file));
-            exit_on_input_error(saved.pop().ok_or_else(|| {
-                InputError::Contradiction(format!("resume: {} holds no run", file.display()))
-            }))
-        }
-        None => exit_on_input_error(Run::start(args.density, p)),
+pub(crate) fn single(args: &Args, driver: &Driver, p: Params) -> RunResult {
+    let mut run = match driver.resumed::<(), Run>() {
+        Some(((), mut saved)) => saved.pop().ok_or_else(|| {
+            InputError::Contradiction("resume: the checkpoint holds no run".into())
+        })?,
+        None => Run::start(args.density, p)?,
     };
     let target = (p.collisions / run.per_block) as usize;
     if target < run.blocks_done() {
-        exit_on_input_error::<(), _>(Err(InputError::range(
+        return Err(Box::new(InputError::range(
             "collisions",
             p.collisions,
             format!(
@@ -70,7 +66,7 @@ pub(crate) fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::E
         )));
     }
     run.target = target;
-    let run = session.run(&(), vec![run])?.pop().expect("one run");
+    let run = driver.advance(&(), vec![run])?.pop().expect("one run");
     let p = Params {
         n: run.n,
         collisions: target as u64 * run.per_block,
@@ -81,11 +77,8 @@ pub(crate) fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::E
     let s = run.finish();
     let rho = s.density;
     let t = s.temperature;
-    let mut summary = Summary::default();
+    let mut summary = driver.summary();
     inputs(&mut summary, args, s.density, p);
-    if let Some(file) = &args.saving.resume {
-        summary.input("resumed_from", file.display().to_string());
-    }
     run_facts(&mut summary, std::slice::from_ref(&s));
 
     // Fig. 4: the speed histogram against Maxwell, with a χ² built from the block error bars.
@@ -105,7 +98,7 @@ pub(crate) fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::E
         rows.push(vec![0.5 * (a + b), h, maxwell, e]);
     }
     write_csv(
-        &args.out,
+        driver.out(),
         "speeds.csv",
         &["speed", "density", "maxwell", "stderr"],
         &rows,
@@ -129,7 +122,7 @@ pub(crate) fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::E
             ),
         ],
     };
-    chart.write(&args.out, "speeds")?;
+    chart.write(driver.out(), "speeds")?;
     summary.result(
         "speed_chi2_per_dof",
         Headline::measured(
@@ -149,7 +142,7 @@ pub(crate) fn single(args: &Args, p: Params) -> Result<(), Box<dyn std::error::E
     );
 
     equilibrium_results(&mut summary, &s);
-    let path = summary.write(&args.out)?;
+    let path = driver.write_summary(&summary)?;
     print_headlines(&s);
     println!(
         "speed histogram: χ²/dof = {:.3} over {dof} bins (1 ± {:.2} expected)",
@@ -271,31 +264,20 @@ pub(crate) fn inputs(summary: &mut Summary, args: &Args, density: f64, p: Params
     summary.input("relax_collisions_per_disk", p.relax);
     summary.input("blocks", p.blocks);
     summary.input("seed", p.seed);
-    summary.input("quick", args.quick);
     summary.input("sweep", args.sweep);
     summary.input("walls", "periodic");
     summary.input("temperature", 1.0);
 }
 
-pub(crate) fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Error>> {
-    let densities: Vec<f64> = if args.quick {
+pub(crate) fn sweep(args: &Args, driver: &Driver, p: Params) -> RunResult {
+    let densities: Vec<f64> = if driver.quick() {
         vec![0.1, 0.3, 0.5, 0.7]
     } else {
         (1..=14).map(|k| 0.05 * k as f64).collect()
     };
-    let bar = chapters::progress::steps(densities.len() as u64, "densities", args.saving.quiet);
-    let states: Vec<State> = exit_on_input_error(
-        densities
-            .par_iter()
-            .map(|&d| {
-                let s = run_state(d, p);
-                bar.inc(1);
-                s
-            })
-            .collect::<Result<_, _>>(),
-    );
-    bar.finish_and_clear();
-    let mut summary = Summary::default();
+    let states = driver.sweep(&densities, "densities", |&d| run_state(d, p));
+    let states: Vec<State> = states.into_iter().collect::<Result<_, _>>()?;
+    let mut summary = driver.summary();
     inputs(&mut summary, args, args.density, p);
     summary.input("densities", densities.clone());
     run_facts(&mut summary, &states);
@@ -326,7 +308,7 @@ pub(crate) fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Er
         );
     }
     write_csv(
-        &args.out,
+        driver.out(),
         "eos.csv",
         &[
             "density",
@@ -365,7 +347,7 @@ pub(crate) fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Er
             ),
         ],
     }
-    .write(&args.out, "eos")?;
+    .write(driver.out(), "eos")?;
     Chart {
         title: "Contact value of the pair correlation".into(),
         x_label: "area density ρ_A".into(),
@@ -384,7 +366,7 @@ pub(crate) fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Er
             ),
         ],
     }
-    .write(&args.out, "chi")?;
+    .write(driver.out(), "chi")?;
     // The headline keys describe the state at --density if the sweep has it, else the sweep's first.
     let pick = states
         .iter()
@@ -392,7 +374,7 @@ pub(crate) fn sweep(args: &Args, p: Params) -> Result<(), Box<dyn std::error::Er
         .unwrap_or(&states[0]);
     equilibrium_results(&mut summary, pick);
     summary.input("headline_density", pick.density);
-    let path = summary.write(&args.out)?;
+    let path = driver.write_summary(&summary)?;
     println!(
         "wrote {} and eos.csv, eos.png/svg, chi.png/svg",
         path.display()

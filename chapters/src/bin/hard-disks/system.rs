@@ -14,7 +14,7 @@ pub(crate) struct Params {
 
 impl Params {
     pub(crate) fn from(args: &Args) -> Result<Self, InputError> {
-        let (n, default_collisions) = match (args.quick, args.sweep) {
+        let (n, default_collisions) = match (args.common.quick, args.sweep) {
             (false, false) => (args.n, 60_000_000),
             (false, true) => (args.n, 4_000_000),
             (true, false) => (args.n.min(2_000), 1_000_000),
@@ -46,7 +46,7 @@ impl Params {
             collisions,
             relax: args.relax,
             blocks: args.blocks,
-            seed: args.seed,
+            seed: args.common.seed,
         })
     }
 }

@@ -11,9 +11,10 @@
 //! for a small phase map. The stages run in the order given, so a list that cools and then heats
 //! again traces a hysteresis loop.
 
+use chapters::driver::{self, Common, Driver, RunResult, Study};
+use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::stats::mean_stderr;
 use engine::{
@@ -23,7 +24,7 @@ use engine::{
 use indicatif::ProgressBar;
 use rand::SeedableRng;
 use rayon::prelude::*;
-use std::path::PathBuf;
+
 use std::time::Instant;
 
 mod system;
@@ -61,18 +62,8 @@ struct Args {
     /// Also cool at ρ_A = 0.1, 0.2, 0.4, 0.5 for a phase map.
     #[arg(long)]
     map: bool,
-    /// Seed.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/ion-electron")]
-    out: PathBuf,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
-    /// No progress bar (it is drawn on stderr only when stderr is a terminal).
-    #[arg(long)]
-    quiet: bool,
+    #[command(flatten)]
+    common: Common,
 }
 
 fn check(args: &Args) -> Result<(), InputError> {
@@ -95,10 +86,26 @@ fn check(args: &Args) -> Result<(), InputError> {
     Ok(())
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = parse_args();
-    exit_on_input_error(check(&args));
-    let (n, plan) = if args.quick {
+impl Study for Args {
+    const NAME: &'static str = "ion-electron";
+    fn common(&self) -> &Common {
+        &self.common
+    }
+    fn check(&self) -> Result<(), InputError> {
+        check(self)
+    }
+    fn run(&self, driver: &Driver) -> RunResult {
+        study(self, driver)
+    }
+}
+
+fn main() {
+    driver::main::<Args>()
+}
+
+/// The study, from the parsed flags.
+fn study(args: &Args, driver: &Driver) -> RunResult {
+    let (n, plan) = if args.common.quick {
         (
             args.n.min(256),
             (args.relax.min(20), args.collisions.min(40)),
@@ -106,7 +113,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     } else {
         (args.n, (args.relax, args.collisions))
     };
-    exit_on_input_error(build(n, args.density, args.seed).map(|_| ()));
+    exit_on_input_error(build(n, args.density, args.common.seed).map(|_| ()));
     let densities: Vec<f64> = if args.map {
         vec![0.1, 0.2, args.density, 0.4, 0.5]
     } else {
@@ -114,7 +121,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let clock = Instant::now();
     let stages = (densities.len() * args.temperatures.len()) as u64;
-    let bar = chapters::progress::steps(stages, "stages", args.quiet);
+    let bar = driver.steps(stages, "stages");
     let runs: Vec<Vec<Stage>> = densities
         .par_iter()
         .map(|&rho| cool(&args, rho, plan, n, &bar))
@@ -138,7 +145,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ]
         })
         .collect();
-    write_csv(&args.out, "rdf.csv", &["r", "g_AA", "g_AB", "g_BB"], &rows)?;
+    write_csv(
+        &args.common.out,
+        "rdf.csv",
+        &["r", "g_AA", "g_AB", "g_BB"],
+        &rows,
+    )?;
     let stage_rows: Vec<Vec<f64>> = runs
         .iter()
         .flatten()
@@ -159,7 +171,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     write_csv(
-        &args.out,
+        &args.common.out,
         "stages.csv",
         &[
             "density",
@@ -198,7 +210,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         charts: picks.iter().map(|&k| rdf_chart(&main_run[k])).collect(),
         columns: 3,
     }
-    .write(&args.out, "rdf")?;
+    .write(&args.common.out, "rdf")?;
     let snap = |s: &Stage| Chart {
         title: format!("k_BT/ε = {:.2}", s.temperature),
         x_label: "x (σ)".into(),
@@ -223,7 +235,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         charts: picks.iter().map(|&k| snap(&main_run[k])).collect(),
         columns: 3,
     }
-    .write(&args.out, "snapshots")?;
+    .write(&args.common.out, "snapshots")?;
     let against_t = |f: fn(&Stage) -> (f64, f64), label: &str| Chart {
         title: format!("{label} against temperature"),
         x_label: "k_BT/ε".into(),
@@ -247,7 +259,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ],
         columns: 3,
     }
-    .write(&args.out, "phases")?;
+    .write(&args.common.out, "phases")?;
 
     // the phase map: every stage at (ρ_A, T), by its label
     Chart {
@@ -269,7 +281,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             })
             .collect(),
     }
-    .write(&args.out, "phase_map")?;
+    .write(&args.common.out, "phase_map")?;
 
     let total: u64 = runs.iter().flatten().map(|s| s.collisions).sum();
     let mut summary = Summary::default();
@@ -280,8 +292,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summary.input("collisions_per_particle", plan.1);
     summary.input("blocks", args.blocks);
     summary.input("map", args.map);
-    summary.input("seed", args.seed);
-    summary.input("quick", args.quick);
+    summary.input("seed", args.common.seed);
+    summary.input("quick", args.common.quick);
     summary.run("collisions", total);
     summary.run("wall_seconds", wall);
     summary.run("collisions_per_second", total as f64 / wall);
@@ -302,7 +314,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "psi4",
         headline(last.psi4, "mean |ψ₄| of unlike neighbours"),
     );
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&args.common.out)?;
     println!("ion–electron model, N = {n}: {total} collisions in {wall:.1} s");
     for s in runs.iter().flatten() {
         println!(

@@ -246,7 +246,7 @@ pub(crate) fn cool(
     n: usize,
     bar: &ProgressBar,
 ) -> Vec<Stage> {
-    let mut sim = exit_on_input_error(build(n, density, args.seed));
+    let mut sim = exit_on_input_error(build(n, density, args.common.seed));
     args.temperatures
         .iter()
         .map(|&t| {

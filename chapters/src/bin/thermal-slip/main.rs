@@ -14,21 +14,22 @@
 //! v_z = −q/(8p) (eq 58). Both stages run several independent initial conditions in parallel;
 //! error bars are from blocks. `--table5` runs both systems of Table 5.
 
-use chapters::checkpoint::{self, CheckpointError, Session};
+use chapters::checkpoint;
+use chapters::driver::{self, Common, Driver, RunResult, Stages, Study};
+use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
 use chapters::stationary::{
     MeshRun, Stage, check_schedule, collisions_in, over, thermal_relaxation_time,
 };
-use chapters::{exit_on_input_error, parse_args};
 use clap::Parser;
 use engine::mesh::Block;
 use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 mod report;
@@ -76,60 +77,57 @@ struct Args {
     /// Run both systems of Table 5 (N = 1444, n = 0.05 and N = 8100, n = 0.01).
     #[arg(long)]
     table5: bool,
-    /// Seed of the first initial condition (the others follow it).
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Output folder.
-    #[arg(long, default_value = "out/thermal-slip")]
-    out: PathBuf,
-    /// A reduced run that finishes in seconds.
-    #[arg(long)]
-    quick: bool,
+    #[command(flatten)]
+    common: Common,
     #[command(flatten)]
     saving: checkpoint::Flags,
 }
 
-fn check(args: &Args) -> Result<(), InputError> {
-    check_schedule(
-        args.runs,
-        args.blocks,
-        args.relax,
-        args.measure,
-        args.collisions,
-    )
+impl Study for Args {
+    const NAME: &'static str = "thermal-slip";
+    const FIXED_BY_CHECKPOINT: &'static [&'static str] = &[
+        "n",
+        "density",
+        "t_top",
+        "sides",
+        "mesh",
+        "relax",
+        "measure",
+        "collisions",
+        "runs",
+        "blocks",
+        "table5",
+        "seed",
+        "quick",
+    ];
+    fn common(&self) -> &Common {
+        &self.common
+    }
+    fn saving(&self) -> Option<&checkpoint::Flags> {
+        Some(&self.saving)
+    }
+    fn check(&self) -> Result<(), InputError> {
+        check_schedule(
+            self.runs,
+            self.blocks,
+            self.relax,
+            self.measure,
+            self.collisions,
+        )
+    }
+    fn run(&self, driver: &Driver) -> RunResult {
+        study(self, driver)
+    }
 }
 
-const PROGRAM: &str = "thermal-slip";
+fn main() {
+    driver::main::<Args>()
+}
 
-/// Flags that describe the runs, which a resumed computation takes from its checkpoint.
-const FIXED_BY_CHECKPOINT: [&str; 13] = [
-    "n",
-    "density",
-    "t_top",
-    "sides",
-    "mesh",
-    "relax",
-    "measure",
-    "collisions",
-    "runs",
-    "blocks",
-    "table5",
-    "seed",
-    "quick",
-];
-
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Args = parse_args();
-    exit_on_input_error(check(&args));
-    let (session, saved) =
-        args.saving
-            .start::<Args, Progress, MeshRun>(PROGRAM, &args.out, &FIXED_BY_CHECKPOINT);
-    let (progress, pending) = match saved {
-        Some((p, runs)) => (p, Some(runs)),
-        None => (new_progress(&args), None),
-    };
+/// Both stages of every system, analysed and reported.
+fn study(args: &Args, driver: &Driver) -> RunResult {
     let clock = Instant::now();
-    let progress = exit_on_input_error(progress.finish(&session, pending));
+    let progress = driver.run_stages(|| new_progress(args))?;
     let wall = clock.elapsed().as_secs_f64();
     let mut stages = progress.done.into_iter();
     let outcomes: Vec<(Outcome, Plan)> = progress
@@ -141,7 +139,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             (Outcome::new(s, a, b), plan)
         })
         .collect();
-    let mut summary = Summary::default();
+    let mut summary = driver.summary();
     let first = &outcomes[0].0.system;
     summary.input("n", first.n);
     summary.input("density", first.density);
@@ -155,8 +153,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     summary.input("runs", args.runs);
     summary.input("blocks", args.blocks);
     summary.input("table5", args.table5);
-    summary.input("seed", args.seed);
-    summary.input("quick", args.quick);
     let total = outcomes
         .iter()
         .flat_map(|(o, _)| [o.a.counters, o.b.counters])
@@ -180,9 +176,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for (k, (o, plan)) in outcomes.iter().enumerate() {
         // the first system writes into the output folder, the second into a folder of its own
         let dir = if k == 0 {
-            args.out.clone()
+            driver.out().to_path_buf()
         } else {
-            args.out.join(format!("n{}", o.system.n))
+            driver.out().join(format!("n{}", o.system.n))
         };
         write_system(o, &dir)?;
         summarize(&mut summary, o, if k == 0 { "" } else { "_8100" });
@@ -226,7 +222,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     write_csv(
-        &args.out,
+        &driver.out(),
         "table5.csv",
         &[
             "n",
@@ -243,7 +239,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ],
         &table,
     )?;
-    let path = summary.write(&args.out)?;
+    let path = summary.write(&driver.out())?;
     println!(
         "{} collisions in {:.1} s; wrote {} and profile.csv, table5.csv, plots",
         total.collisions,

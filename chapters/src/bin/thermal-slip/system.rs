@@ -168,27 +168,22 @@ pub(crate) struct Progress {
     pub(crate) done: Vec<Stage>,
 }
 
-impl Progress {
-    /// Runs every stage not done yet, starting from the saved runs of the current one if any.
-    pub(crate) fn finish(
-        mut self,
-        session: &Session,
-        mut pending: Option<Vec<MeshRun>>,
-    ) -> Result<Self, CheckpointError> {
-        while self.done.len() < 2 * self.systems.len() {
-            let k = self.done.len();
-            let (system, plan, is_b) = (self.systems[k / 2], self.plans[k / 2], k % 2 == 1);
-            let profile = is_b.then(|| temperature_profile(&self.done[k - 1], system.mesh));
-            let seed = self.seed + if is_b { 1000 } else { 0 };
-            let runs = pending.take().unwrap_or_else(|| {
-                (0..self.runs as u64)
-                    .map(|r| stage_run(&system, profile.as_deref(), plan, seed + r))
-                    .collect()
-            });
-            let runs = session.run(&self, runs)?;
-            self.done.push(Stage::pool(&runs));
-        }
-        Ok(self)
+impl Stages for Progress {
+    type Run = MeshRun;
+    /// Stage (A) then (B) for each system in turn; (B)'s side walls carry (A)'s T(z).
+    fn next_runs(&self) -> Option<Vec<MeshRun>> {
+        let k = self.done.len();
+        let (system, plan, is_b) = (*self.systems.get(k / 2)?, self.plans[k / 2], k % 2 == 1);
+        let profile = is_b.then(|| temperature_profile(&self.done[k - 1], system.mesh));
+        let seed = self.seed + if is_b { 1000 } else { 0 };
+        Some(
+            (0..self.runs as u64)
+                .map(|r| stage_run(&system, profile.as_deref(), plan, seed + r))
+                .collect(),
+        )
+    }
+    fn record(&mut self, runs: Vec<MeshRun>) {
+        self.done.push(Stage::pool(&runs));
     }
 }
 
@@ -201,7 +196,7 @@ pub(crate) fn temperature_profile(a: &Stage, rows: usize) -> Vec<f64> {
 
 pub(crate) fn plan_for(system: &System, args: &Args) -> Plan {
     let tau = system.tau();
-    let (relax, measure_b) = if args.quick {
+    let (relax, measure_b) = if args.common.quick {
         (args.relax.min(5.0), args.measure.min(25.0))
     } else {
         (args.relax, args.measure)
@@ -218,26 +213,26 @@ pub(crate) fn plan_for(system: &System, args: &Args) -> Plan {
     }
 }
 
-pub(crate) fn new_progress(args: &Args) -> Progress {
+pub(crate) fn new_progress(args: &Args) -> Result<Progress, InputError> {
     let density = args.density.unwrap_or(PI / 4.0 * 0.05);
-    let mut systems = vec![exit_on_input_error(System::new(
+    let mut systems = vec![System::new(
         args.n, density, args.t_top, args.mesh, args.sides,
-    ))];
+    )?];
     if args.table5 {
-        let big = if args.quick { 900 } else { 8100 };
-        systems.push(exit_on_input_error(System::new(
+        let big = if args.common.quick { 900 } else { 8100 };
+        systems.push(System::new(
             big,
             PI / 4.0 * 0.01,
             args.t_top,
             args.mesh,
             args.sides,
-        )));
+        )?);
     }
-    Progress {
+    Ok(Progress {
         plans: systems.iter().map(|s| plan_for(s, args)).collect(),
         systems,
         runs: args.runs,
-        seed: args.seed,
+        seed: args.common.seed,
         done: Vec::new(),
-    }
+    })
 }
