@@ -306,7 +306,7 @@ fn parse<S: Study>() -> S {
     crate::exit_on_input_error(crate::check_output_folder(&args.common().out));
     let given = |id: &&&str| {
         matches
-            .value_source(**id)
+            .value_source(id)
             .is_some_and(|s| s == clap::parser::ValueSource::CommandLine)
     };
     if args.saving().is_some_and(|s| s.resume.is_some())

@@ -260,7 +260,7 @@ fn main() {
 
 /// The study, from the parsed flags.
 fn study(args: &Args, driver: &Driver) -> RunResult {
-    let plan = exit_on_input_error(Plan::from(&args));
+    let plan = exit_on_input_error(Plan::from(args));
     let clock = Instant::now();
     let bar = driver.steps(2 * plan.g_steps as u64, "columns of G");
     let exact: Vec<Column> = (0..plan.g_steps)

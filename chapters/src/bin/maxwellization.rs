@@ -266,7 +266,7 @@ fn main() {
 
 /// The study, from the parsed flags.
 fn study(args: &Args, driver: &Driver) -> RunResult {
-    let (n, tau_max, replicas) = exit_on_input_error(validate(&args));
+    let (n, tau_max, replicas) = exit_on_input_error(validate(args));
     let start = match args.start {
         StartArg::Ring => Start::Ring,
         StartArg::Square => Start::Square,

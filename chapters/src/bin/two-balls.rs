@@ -216,7 +216,7 @@ fn main() {
 
 /// The study, from the parsed flags.
 fn study(args: &Args, _: &Driver) -> RunResult {
-    let (ics, hits) = exit_on_input_error(validate(&args));
+    let (ics, hits) = exit_on_input_error(validate(args));
     let clock = Instant::now();
     let starts = initial_conditions(args.r, ics, args.common.seed);
     let (main_sections, worst) = sections(&starts, hits);

@@ -104,10 +104,10 @@ fn main() {
 /// The study, from the parsed flags.
 fn study(args: &Args, driver: &Driver) -> RunResult {
     if args.sweep {
-        return sweep::sweep(&args);
+        return sweep::sweep(args);
     }
     if args.soft {
-        return soft::soft(&args);
+        return soft::soft(args);
     }
     let (n_max, floor) = if args.common.quick {
         (args.n_max.min(10_000), 50_000)

@@ -232,9 +232,9 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
         );
     }
     if analyses.len() > 1 {
-        write_sweep(analyses.iter().map(sweep_row).collect(), &driver.out())?;
+        write_sweep(analyses.iter().map(sweep_row).collect(), driver.out())?;
     }
-    let path = summary.write(&driver.out())?;
+    let path = summary.write(driver.out())?;
     println!(
         "{} collisions in {:.1} s ({:.2e} per CPU second); wrote {} and profiles.csv, plots",
         total.collisions,

@@ -124,7 +124,7 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
     let bar = driver.steps(stages, "stages");
     let runs: Vec<Vec<Stage>> = densities
         .par_iter()
-        .map(|&rho| cool(&args, rho, plan, n, &bar))
+        .map(|&rho| cool(args, rho, plan, n, &bar))
         .collect();
     bar.finish_and_clear();
     let wall = clock.elapsed().as_secs_f64();

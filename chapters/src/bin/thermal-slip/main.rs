@@ -222,7 +222,7 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
         );
     }
     write_csv(
-        &driver.out(),
+        driver.out(),
         "table5.csv",
         &[
             "n",
@@ -239,7 +239,7 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
         ],
         &table,
     )?;
-    let path = summary.write(&driver.out())?;
+    let path = summary.write(driver.out())?;
     println!(
         "{} collisions in {:.1} s; wrote {} and profile.csv, table5.csv, plots",
         total.collisions,
