@@ -17,67 +17,15 @@
 //!
 //! # Adding a study
 //!
-//! A complete study, the compressibility factor Z of hard disks against Henderson's eq 4, in
-//! fifty lines (the book's *Design* chapter walks through it):
+//! Write the study's flags as a clap parser that flattens [`Common`], implement [`Study`] for it,
+//! and make `main` call [`main`]. This complete study (`chapters/examples/pressure.rs`, run by
+//! `cargo run --release -p chapters --example pressure -- --quick`) measures the compressibility
+//! factor Z of hard disks against Henderson's equation of state; the book's *Design* chapter walks
+//! through it:
 //!
-//! ```no_run
-//! use chapters::driver::{self, Common, Driver, Study};
-//! use chapters::output::Headline;
-//! use engine::{Free, InputError, Simulation, init, stats, theory};
-//!
-//! /// Z of N hard disks at area density ρ_A against Henderson's equation of state.
-//! #[derive(clap::Parser)]
-//! struct Args {
-//!     /// Number of disks.
-//!     #[arg(long, default_value_t = 400)]
-//!     n: usize,
-//!     /// Area density ρ_A (eq 2).
-//!     #[arg(long, default_value_t = 0.3)]
-//!     density: f64,
-//!     #[command(flatten)]
-//!     common: Common,
-//! }
-//!
-//! impl Study for Args {
-//!     const NAME: &'static str = "pressure";
-//!     fn common(&self) -> &Common {
-//!         &self.common
-//!     }
-//!     fn check(&self) -> Result<(), InputError> {
-//!         init::check_density(self.density)
-//!     }
-//!     fn run(&self, driver: &Driver) -> driver::RunResult {
-//!         let (scene, disks) = init::periodic_lattice_gas(self.n, self.density, driver.seed())?;
-//!         let mut sim: Simulation = Simulation::new(&scene, &disks, Free, driver.seed())?;
-//!         let per_block = 20 * self.n as u64;
-//!         sim.run_collisions(per_block, &mut ()); // relax: the lattice melts
-//!         // Z = 1 + (Σ r·Δp)/(2 K t) over each block (the collisional virial, eq 3)
-//!         let blocks = if driver.quick() { 5 } else { 20 };
-//!         let mut z = Vec::new();
-//!         for _ in 0..blocks {
-//!             let (w0, t0) = (sim.virial(), sim.time());
-//!             sim.run_collisions(per_block, &mut ());
-//!             let k = sim.kinetic_energy();
-//!             z.push(1.0 + (sim.virial() - w0) / (2.0 * (sim.time() - t0) * k));
-//!         }
-//!         let (value, stderr) = stats::mean_stderr(&z);
-//!         let henderson = theory::henderson_z(self.density);
-//!         let mut summary = driver.summary();
-//!         summary.input("n", self.n);
-//!         summary.input("density", self.density);
-//!         summary.run("collisions", sim.counters().collisions);
-//!         let measured = (value, stderr.unwrap_or(f64::NAN));
-//!         summary.result("Z", Headline::measured(measured, Some(henderson), "Henderson, eq 4"));
-//!         let path = driver.write_summary(&summary)?;
-//!         println!("Z = {value:.4} against Henderson's {henderson:.4}; wrote {}", path.display());
-//!         Ok(())
-//!     }
-//! }
-//!
-//! fn main() {
-//!     driver::main::<Args>()
-//! }
-//! ```
+#![doc = "```no_run"]
+#![doc = include_str!("../examples/pressure.rs")]
+#![doc = "```"]
 
 use crate::checkpoint::{self, Resumable, Session};
 use crate::output::Summary;
@@ -108,8 +56,8 @@ pub struct Common {
     pub quiet: bool,
 }
 
-/// A chapter binary's study: its flags (a clap parser that flattens [`Common`]) and what it does
-/// with them.
+/// A chapter binary's study: its flags (a clap parser that flattens [`Common`], and
+/// [`checkpoint::Flags`] if its runs can be saved and resumed) and what it does with them.
 pub trait Study: clap::Parser {
     /// The binary's name: its default output folder is `out/<NAME>`, and its checkpoints carry it.
     const NAME: &'static str;
@@ -119,12 +67,6 @@ pub trait Study: clap::Parser {
     /// What the checkpoint fixes, in words, for the refusal: what may be given with `--resume`.
     const RESUME_ACCEPTS: &'static str = "--out and --checkpoint";
 
-    /// The shared flags.
-    fn common(&self) -> &Common;
-    /// The checkpoint flags, for a study whose runs can be saved and resumed.
-    fn saving(&self) -> Option<&checkpoint::Flags> {
-        None
-    }
     /// Checks the inputs beyond what parsing checks: a value out of its range, flags that
     /// contradict each other.
     fn check(&self) -> Result<(), InputError> {
@@ -283,9 +225,8 @@ impl Driver {
 /// Runs the study `S` as a binary's `main`: parses, checks, runs, and exits with code 2 on an input
 /// error (one line naming the parameter and its range), 1 on any other failure.
 pub fn main<S: Study>() {
-    let args: S = parse::<S>();
+    let (args, driver) = parse::<S>();
     crate::exit_on_input_error(args.check());
-    let driver = Driver::new(S::NAME, args.common().clone(), args.saving().cloned());
     if let Err(e) = args.run(&driver) {
         eprintln!("error: {e}");
         let input = e.downcast_ref::<InputError>().is_some();
@@ -293,23 +234,31 @@ pub fn main<S: Study>() {
     }
 }
 
-/// Parses the command line of `S` once, `--out` defaulting to `out/<NAME>`: a malformed flag is
-/// clap's first line (which names the flag and what it accepts) and exit code 2; `--help` and
-/// `--version` print as usual. Then refuses an `--out` that cannot be written and, with
-/// `--resume`, the flags that the checkpoint fixes, in the same way, before anything runs.
-fn parse<S: Study>() -> S {
+/// Parses the command line of `S` once, `--out` defaulting to `out/<NAME>`, into the study's flags
+/// and its driver (the shared flags and the checkpoint flags, read from the same matches): a
+/// malformed flag is clap's first line (which names the flag and what it accepts) and exit code
+/// 2; `--help` and `--version` print as usual. Then refuses an `--out` that cannot be written and,
+/// with `--resume`, the flags that the checkpoint fixes, in the same way, before anything runs.
+fn parse<S: Study>() -> (S, Driver) {
+    use clap::FromArgMatches;
     let refuse = crate::refuse_arguments;
     let default_out: &'static str = Box::leak(format!("out/{}", S::NAME).into_boxed_str());
     let command = S::command().mut_arg("out", |a| a.default_value(default_out).required(false));
     let matches = command.try_get_matches().unwrap_or_else(|e| refuse(e));
     let args = S::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e));
-    crate::exit_on_input_error(crate::check_output_folder(&args.common().out));
+    let common = Common::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e));
+    // a study that can be saved flattens the checkpoint flags; the others have no --resume
+    let saving = matches
+        .try_get_one::<f64>("checkpoint_every")
+        .is_ok()
+        .then(|| checkpoint::Flags::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e)));
+    crate::exit_on_input_error(crate::check_output_folder(&common.out));
     let given = |id: &&&str| {
         matches
             .value_source(id)
             .is_some_and(|s| s == clap::parser::ValueSource::CommandLine)
     };
-    if args.saving().is_some_and(|s| s.resume.is_some())
+    if saving.as_ref().is_some_and(|s| s.resume.is_some())
         && let Some(flag) = S::FIXED_BY_CHECKPOINT.iter().find(given)
     {
         crate::exit_on_input_error::<(), _>(Err(InputError::Contradiction(format!(
@@ -318,5 +267,5 @@ fn parse<S: Study>() -> S {
             S::RESUME_ACCEPTS
         ))));
     }
-    args
+    (args, Driver::new(S::NAME, common, saving))
 }

@@ -246,191 +246,184 @@ fn diagram(title: &str, plan: &Plan, columns: &[Column]) -> Chart {
 
 impl Study for Args {
     const NAME: &'static str = "bouncer";
-    fn common(&self) -> &Common {
-        &self.common
-    }
     fn run(&self, driver: &Driver) -> RunResult {
-        study(self, driver)
+        let args = self;
+        let plan = exit_on_input_error(Plan::from(args));
+        let clock = Instant::now();
+        let bar = driver.steps(2 * plan.g_steps as u64, "columns of G");
+        let exact: Vec<Column> = (0..plan.g_steps)
+            .into_par_iter()
+            .map(|k| {
+                let c = exact_column(&plan, k);
+                bar.inc(1);
+                c
+            })
+            .collect();
+        let exact_seconds = clock.elapsed().as_secs_f64();
+        let clock = Instant::now();
+        let approx: Vec<Column> = (0..plan.g_steps)
+            .into_par_iter()
+            .map(|k| {
+                let c = approximate_column(&plan, k);
+                bar.inc(1);
+                c
+            })
+            .collect();
+        bar.finish_and_clear();
+        let approx_seconds = clock.elapsed().as_secs_f64();
+
+        let rows = |cols: &[Column]| -> Vec<Vec<f64>> {
+            cols.iter()
+                .enumerate()
+                .flat_map(|(k, c)| c.v_out.iter().map(move |&v| vec![plan.g(k), v]))
+                .collect()
+        };
+        write_csv(
+            &args.common.out,
+            "bifurcation.csv",
+            &["G", "v_out"],
+            &rows(&exact),
+        )?;
+        write_csv(
+            &args.common.out,
+            "bifurcation_high_bounce.csv",
+            &["G", "v_out"],
+            &rows(&approx),
+        )?;
+        let per_g: Vec<Vec<f64>> = (0..plan.g_steps)
+            .map(|k| {
+                vec![
+                    plan.g(k),
+                    distance(&exact[k].v_out, &approx[k].v_out),
+                    exact[k].resting as f64 / plan.ics as f64,
+                    approx[k].resting as f64 / plan.ics as f64,
+                    exact[k].sticks as f64,
+                ]
+            })
+            .collect();
+        write_csv(
+            &args.common.out,
+            "comparison.csv",
+            &[
+                "G",
+                "distance",
+                "resting_fraction_exact",
+                "resting_fraction_high_bounce",
+                "sticks_exact",
+            ],
+            &per_g,
+        )?;
+        let title = |model: &str| format!("{model}, η = {}", plan.eta);
+        Panels {
+            charts: vec![
+                diagram(&title("Exact floor motion"), &plan, &exact),
+                diagram(&title("High-bounce approximation"), &plan, &approx),
+            ],
+            columns: 2,
+        }
+        .write(&args.common.out, "bifurcation")?;
+        Chart {
+            title: "Exact model against the high-bounce approximation".into(),
+            x_label: "G = Aω²/g".into(),
+            y_label: "distance between the v' distributions (g/ω)".into(),
+            series: vec![Series::data(
+                "1-Wasserstein distance per G",
+                per_g
+                    .iter()
+                    .filter(|r| r[1].is_finite())
+                    .map(|r| (r[0], r[1]))
+                    .collect(),
+                None,
+            )],
+        }
+        .write(&args.common.out, "comparison")?;
+
+        // the period-1 orbit: v' = π for every G where it is stable; measured as the kept bounces
+        // within 10⁻⁶ of π
+        let near_pi: Vec<f64> = exact
+            .iter()
+            .flat_map(|c| c.v_out.iter().copied())
+            .filter(|v| (v - PI).abs() < 1e-6)
+            .collect();
+        let period_one = near_pi
+            .iter()
+            .map(|v| (v - PI).abs())
+            .fold(f64::NAN, f64::max);
+        let total = |cols: &[Column], f: fn(&Column) -> u64| cols.iter().map(f).sum::<u64>();
+        let (eb, ab) = (total(&exact, |c| c.bounces), total(&approx, |c| c.bounces));
+        let mean_distance = {
+            let d: Vec<f64> = per_g
+                .iter()
+                .map(|r| r[1])
+                .filter(|d| d.is_finite())
+                .collect();
+            d.iter().sum::<f64>() / d.len().max(1) as f64
+        };
+        let mut summary = Summary::default();
+        summary.input("eta", plan.eta);
+        summary.input("g_min", plan.g_min);
+        summary.input("g_max", plan.g_max);
+        summary.input("g_steps", plan.g_steps);
+        summary.input("ics", plan.ics);
+        summary.input("transient", plan.transient);
+        summary.input("keep", plan.keep);
+        summary.input("stick", plan.stick);
+        summary.input("seed", plan.seed);
+        summary.input("quick", args.common.quick);
+        summary.run("bounces_exact", eb);
+        summary.run("sticks_exact", total(&exact, |c| c.sticks));
+        summary.run("root_evaluations_exact", total(&exact, |c| c.evaluations));
+        summary.run("wall_seconds_exact", exact_seconds);
+        summary.run("bounces_per_second_exact", eb as f64 / exact_seconds);
+        summary.run("bounces_high_bounce", ab);
+        summary.run("wall_seconds_high_bounce", approx_seconds);
+        summary.run("bounces_per_second_high_bounce", ab as f64 / approx_seconds);
+        summary.result(
+            "period_one_error",
+            Headline {
+                value: period_one,
+                stderr: None,
+                reference: Some(0.0),
+                source: format!(
+                    "largest |v' − π| over the {} kept bounces on the period-1 orbit; closed form \
+                 v' = πg/ω, which exists for G ≥ π(1 − η)/(1 + η)",
+                    near_pi.len()
+                ),
+            },
+        );
+        summary.result(
+            "diagram_distance",
+            Headline {
+                value: mean_distance,
+                stderr: None,
+                reference: Some(0.0),
+                source: "mean over G of the 1-Wasserstein distance between the exact and the \
+                     high-bounce v' distributions (g/ω)"
+                    .into(),
+            },
+        );
+        let path = summary.write(&args.common.out)?;
+        println!(
+            "bouncer, η = {}: exact model {eb} bounces in {exact_seconds:.2} s ({:.2} M/s, {:.1} \
+         evaluations per bounce); high bounce {ab} in {approx_seconds:.2} s ({:.2} M/s)",
+            plan.eta,
+            eb as f64 / exact_seconds / 1e6,
+            total(&exact, |c| c.evaluations) as f64 / eb.max(1) as f64,
+            ab as f64 / approx_seconds / 1e6
+        );
+        println!(
+            "  period-1 bounces: {} within 1e-6 of π, largest error {period_one:.1e}; mean distance \
+         between the diagrams {mean_distance:.3} g/ω",
+            near_pi.len()
+        );
+        println!(
+            "wrote {} and bifurcation.csv, comparison.csv, plots",
+            path.display()
+        );
+        Ok(())
     }
 }
 
 fn main() {
     driver::main::<Args>()
-}
-
-/// The study, from the parsed flags.
-fn study(args: &Args, driver: &Driver) -> RunResult {
-    let plan = exit_on_input_error(Plan::from(args));
-    let clock = Instant::now();
-    let bar = driver.steps(2 * plan.g_steps as u64, "columns of G");
-    let exact: Vec<Column> = (0..plan.g_steps)
-        .into_par_iter()
-        .map(|k| {
-            let c = exact_column(&plan, k);
-            bar.inc(1);
-            c
-        })
-        .collect();
-    let exact_seconds = clock.elapsed().as_secs_f64();
-    let clock = Instant::now();
-    let approx: Vec<Column> = (0..plan.g_steps)
-        .into_par_iter()
-        .map(|k| {
-            let c = approximate_column(&plan, k);
-            bar.inc(1);
-            c
-        })
-        .collect();
-    bar.finish_and_clear();
-    let approx_seconds = clock.elapsed().as_secs_f64();
-
-    let rows = |cols: &[Column]| -> Vec<Vec<f64>> {
-        cols.iter()
-            .enumerate()
-            .flat_map(|(k, c)| c.v_out.iter().map(move |&v| vec![plan.g(k), v]))
-            .collect()
-    };
-    write_csv(
-        &args.common.out,
-        "bifurcation.csv",
-        &["G", "v_out"],
-        &rows(&exact),
-    )?;
-    write_csv(
-        &args.common.out,
-        "bifurcation_high_bounce.csv",
-        &["G", "v_out"],
-        &rows(&approx),
-    )?;
-    let per_g: Vec<Vec<f64>> = (0..plan.g_steps)
-        .map(|k| {
-            vec![
-                plan.g(k),
-                distance(&exact[k].v_out, &approx[k].v_out),
-                exact[k].resting as f64 / plan.ics as f64,
-                approx[k].resting as f64 / plan.ics as f64,
-                exact[k].sticks as f64,
-            ]
-        })
-        .collect();
-    write_csv(
-        &args.common.out,
-        "comparison.csv",
-        &[
-            "G",
-            "distance",
-            "resting_fraction_exact",
-            "resting_fraction_high_bounce",
-            "sticks_exact",
-        ],
-        &per_g,
-    )?;
-    let title = |model: &str| format!("{model}, η = {}", plan.eta);
-    Panels {
-        charts: vec![
-            diagram(&title("Exact floor motion"), &plan, &exact),
-            diagram(&title("High-bounce approximation"), &plan, &approx),
-        ],
-        columns: 2,
-    }
-    .write(&args.common.out, "bifurcation")?;
-    Chart {
-        title: "Exact model against the high-bounce approximation".into(),
-        x_label: "G = Aω²/g".into(),
-        y_label: "distance between the v' distributions (g/ω)".into(),
-        series: vec![Series::data(
-            "1-Wasserstein distance per G",
-            per_g
-                .iter()
-                .filter(|r| r[1].is_finite())
-                .map(|r| (r[0], r[1]))
-                .collect(),
-            None,
-        )],
-    }
-    .write(&args.common.out, "comparison")?;
-
-    // the period-1 orbit: v' = π for every G where it is stable; measured as the kept bounces
-    // within 10⁻⁶ of π
-    let near_pi: Vec<f64> = exact
-        .iter()
-        .flat_map(|c| c.v_out.iter().copied())
-        .filter(|v| (v - PI).abs() < 1e-6)
-        .collect();
-    let period_one = near_pi
-        .iter()
-        .map(|v| (v - PI).abs())
-        .fold(f64::NAN, f64::max);
-    let total = |cols: &[Column], f: fn(&Column) -> u64| cols.iter().map(f).sum::<u64>();
-    let (eb, ab) = (total(&exact, |c| c.bounces), total(&approx, |c| c.bounces));
-    let mean_distance = {
-        let d: Vec<f64> = per_g
-            .iter()
-            .map(|r| r[1])
-            .filter(|d| d.is_finite())
-            .collect();
-        d.iter().sum::<f64>() / d.len().max(1) as f64
-    };
-    let mut summary = Summary::default();
-    summary.input("eta", plan.eta);
-    summary.input("g_min", plan.g_min);
-    summary.input("g_max", plan.g_max);
-    summary.input("g_steps", plan.g_steps);
-    summary.input("ics", plan.ics);
-    summary.input("transient", plan.transient);
-    summary.input("keep", plan.keep);
-    summary.input("stick", plan.stick);
-    summary.input("seed", plan.seed);
-    summary.input("quick", args.common.quick);
-    summary.run("bounces_exact", eb);
-    summary.run("sticks_exact", total(&exact, |c| c.sticks));
-    summary.run("root_evaluations_exact", total(&exact, |c| c.evaluations));
-    summary.run("wall_seconds_exact", exact_seconds);
-    summary.run("bounces_per_second_exact", eb as f64 / exact_seconds);
-    summary.run("bounces_high_bounce", ab);
-    summary.run("wall_seconds_high_bounce", approx_seconds);
-    summary.run("bounces_per_second_high_bounce", ab as f64 / approx_seconds);
-    summary.result(
-        "period_one_error",
-        Headline {
-            value: period_one,
-            stderr: None,
-            reference: Some(0.0),
-            source: format!(
-                "largest |v' − π| over the {} kept bounces on the period-1 orbit; closed form \
-                 v' = πg/ω, which exists for G ≥ π(1 − η)/(1 + η)",
-                near_pi.len()
-            ),
-        },
-    );
-    summary.result(
-        "diagram_distance",
-        Headline {
-            value: mean_distance,
-            stderr: None,
-            reference: Some(0.0),
-            source: "mean over G of the 1-Wasserstein distance between the exact and the \
-                     high-bounce v' distributions (g/ω)"
-                .into(),
-        },
-    );
-    let path = summary.write(&args.common.out)?;
-    println!(
-        "bouncer, η = {}: exact model {eb} bounces in {exact_seconds:.2} s ({:.2} M/s, {:.1} \
-         evaluations per bounce); high bounce {ab} in {approx_seconds:.2} s ({:.2} M/s)",
-        plan.eta,
-        eb as f64 / exact_seconds / 1e6,
-        total(&exact, |c| c.evaluations) as f64 / eb.max(1) as f64,
-        ab as f64 / approx_seconds / 1e6
-    );
-    println!(
-        "  period-1 bounces: {} within 1e-6 of π, largest error {period_one:.1e}; mean distance \
-         between the diagrams {mean_distance:.3} g/ω",
-        near_pi.len()
-    );
-    println!(
-        "wrote {} and bifurcation.csv, comparison.csv, plots",
-        path.display()
-    );
-    Ok(())
 }

@@ -550,26 +550,19 @@ fn points(args: &Args, driver: &Driver) -> RunResult {
 
 impl Study for Args {
     const NAME: &'static str = "hard-rods";
-    fn common(&self) -> &Common {
-        &self.common
-    }
     fn check(&self) -> Result<(), InputError> {
         check(self)
     }
     fn run(&self, driver: &Driver) -> RunResult {
-        study(self, driver)
+        let args = self;
+        if args.points {
+            points(args, driver)
+        } else {
+            rods(args, driver)
+        }
     }
 }
 
 fn main() {
     driver::main::<Args>()
-}
-
-/// The study, from the parsed flags.
-fn study(args: &Args, driver: &Driver) -> RunResult {
-    if args.points {
-        points(args, driver)
-    } else {
-        rods(args, driver)
-    }
 }

@@ -252,295 +252,289 @@ fn gaussian(c: f64) -> f64 {
 
 impl Study for Args {
     const NAME: &'static str = "maxwellization";
-    fn common(&self) -> &Common {
-        &self.common
-    }
     fn run(&self, driver: &Driver) -> RunResult {
-        study(self, driver)
-    }
-}
+        let args = self;
+        let (n, tau_max, replicas) = exit_on_input_error(validate(args));
+        let start = match args.start {
+            StartArg::Ring => Start::Ring,
+            StartArg::Square => Start::Square,
+            StartArg::Beams => Start::Beams,
+        };
+        let chosen = args.rule.scattering();
+        let rules = [Scattering::HardDisk, Scattering::Isotropic];
+        let jobs: Vec<(usize, usize)> = (0..rules.len())
+            .flat_map(|r| (0..replicas).map(move |k| (r, k)))
+            .collect();
+        let clock = Instant::now();
+        let runs: Vec<((usize, usize), Run)> = driver.sweep(&jobs, "runs", |&(r, k)| {
+            let seed = driver
+                .seed()
+                .wrapping_mul(1000)
+                .wrapping_add((r * replicas + k) as u64);
+            let keep = rules[r] == chosen && k == 0;
+            let how = (rules[r], args.pairs);
+            ((r, k), run(n, start, how, tau_max, seed, keep))
+        });
+        let wall = clock.elapsed().as_secs_f64();
+        let of_rule = |r: usize| {
+            runs.iter()
+                .filter(move |((rr, _), _)| *rr == r)
+                .map(|(_, x)| x)
+        };
 
-fn main() {
-    driver::main::<Args>()
-}
-
-/// The study, from the parsed flags.
-fn study(args: &Args, driver: &Driver) -> RunResult {
-    let (n, tau_max, replicas) = exit_on_input_error(validate(args));
-    let start = match args.start {
-        StartArg::Ring => Start::Ring,
-        StartArg::Square => Start::Square,
-        StartArg::Beams => Start::Beams,
-    };
-    let chosen = args.rule.scattering();
-    let rules = [Scattering::HardDisk, Scattering::Isotropic];
-    let jobs: Vec<(usize, usize)> = (0..rules.len())
-        .flat_map(|r| (0..replicas).map(move |k| (r, k)))
-        .collect();
-    let clock = Instant::now();
-    let runs: Vec<((usize, usize), Run)> = driver.sweep(&jobs, "runs", |&(r, k)| {
-        let seed = driver
-            .seed()
-            .wrapping_mul(1000)
-            .wrapping_add((r * replicas + k) as u64);
-        let keep = rules[r] == chosen && k == 0;
-        let how = (rules[r], args.pairs);
-        ((r, k), run(n, start, how, tau_max, seed, keep))
-    });
-    let wall = clock.elapsed().as_secs_f64();
-    let of_rule = |r: usize| {
-        runs.iter()
-            .filter(move |((rr, _), _)| *rr == r)
-            .map(|(_, x)| x)
-    };
-
-    // the fourth moment, per rule: mean and stderr over replicas at each τ
-    let grid: Vec<f64> = of_rule(0)
-        .next()
-        .unwrap()
-        .series
-        .iter()
-        .map(|s| s.0)
-        .collect();
-    let mut rows = Vec::new();
-    let mut rates = Vec::new();
-    for (i, &tau) in grid.iter().enumerate() {
-        let mut row = vec![tau];
+        // the fourth moment, per rule: mean and stderr over replicas at each τ
+        let grid: Vec<f64> = of_rule(0)
+            .next()
+            .unwrap()
+            .series
+            .iter()
+            .map(|s| s.0)
+            .collect();
+        let mut rows = Vec::new();
+        let mut rates = Vec::new();
+        for (i, &tau) in grid.iter().enumerate() {
+            let mut row = vec![tau];
+            for (r, rule) in rules.iter().enumerate() {
+                let values: Vec<f64> = of_rule(r).map(|x| x.series[i].1).collect();
+                let (m, s) = mean_stderr(&values);
+                row.extend([
+                    m,
+                    s.unwrap_or(f64::NAN),
+                    (-rule.fourth_moment_rate() * tau).exp(),
+                ]);
+            }
+            rows.push(row);
+        }
         for (r, rule) in rules.iter().enumerate() {
-            let values: Vec<f64> = of_rule(r).map(|x| x.series[i].1).collect();
+            let values: Vec<f64> = of_rule(r).map(|x| x.rate).collect();
             let (m, s) = mean_stderr(&values);
-            row.extend([
-                m,
-                s.unwrap_or(f64::NAN),
-                (-rule.fourth_moment_rate() * tau).exp(),
-            ]);
+            rates.push((*rule, m, s.unwrap_or(f64::NAN)));
         }
-        rows.push(row);
-    }
-    for (r, rule) in rules.iter().enumerate() {
-        let values: Vec<f64> = of_rule(r).map(|x| x.rate).collect();
-        let (m, s) = mean_stderr(&values);
-        rates.push((*rule, m, s.unwrap_or(f64::NAN)));
-    }
-    write_csv(
-        &args.common.out,
-        "moments.csv",
-        &[
-            "collisions_per_particle",
-            "hard_disk",
-            "hard_disk_stderr",
-            "hard_disk_theory",
-            "isotropic",
-            "isotropic_stderr",
-            "isotropic_theory",
-        ],
-        &rows,
-    )?;
-    let log = |x: f64| x.max(1e-12).log10();
-    let mut series = Vec::new();
-    for (r, name) in ["hard disk", "isotropic"].iter().enumerate() {
-        series.push(Series::line(
-            format!("{name}: exp(−λτ), λ = {:.4}", rules[r].fourth_moment_rate()),
-            rows.iter()
-                .map(|row| (row[0], log(row[3 + 3 * r])))
-                .collect(),
-        ));
-        series.push(Series::data(
-            format!("{name}: measured, {replicas} replicas"),
-            rows.iter()
-                .step_by(5)
-                .filter(|row| row[1 + 3 * r] > 0.0)
-                .map(|row| (row[0], log(row[1 + 3 * r])))
-                .collect(),
-            None,
-        ));
-    }
-    Chart {
-        title: format!("Relaxation of the fourth moment, N = {n}"),
-        x_label: "collisions per particle τ".into(),
-        y_label: "log₁₀ [(2m₂² − m₄)/(2m₂² − m₄)₀]".into(),
-        series,
-    }
-    .write(&args.common.out, "moments")?;
-
-    // H and the snapshots, from the first replica of the chosen rule
-    let r_chosen = rules.iter().position(|&r| r == chosen).unwrap();
-    let first = runs
-        .iter()
-        .find(|((r, k), _)| *r == r_chosen && *k == 0)
-        .map(|(_, x)| x)
-        .unwrap();
-    let h_eq = h_equilibrium(first.m2);
-    let h_rows: Vec<Vec<f64>> = first
-        .series
-        .iter()
-        .map(|&(t, _, h, _)| vec![t, h, h_eq])
-        .collect();
-    write_csv(
-        &args.common.out,
-        "H.csv",
-        &["collisions_per_particle", "H", "H_equilibrium"],
-        &h_rows,
-    )?;
-    Chart {
-        title: format!("Boltzmann's H, {:?} rule, N = {n}", chosen),
-        x_label: "collisions per particle".into(),
-        y_label: "H = ∫ f ln f d²c".into(),
-        series: vec![
-            Series::line(
-                "equilibrium −ln(π⟨c²⟩) − 1",
-                h_rows.iter().map(|r| (r[0], r[2])).collect(),
-            ),
-            Series::data(
-                "histogram estimate",
-                h_rows.iter().skip(1).map(|r| (r[0], r[1])).collect(),
-                None,
-            ),
-        ],
-    }
-    .write(&args.common.out, "H")?;
-    let w = SPEED_MAX / SPEED_BINS as f64;
-    let mut speed_rows = Vec::new();
-    let mut comp_rows = Vec::new();
-    for (tau, s, c) in &first.snapshots {
-        for k in 0..SPEED_BINS {
-            let speed = (k as f64 + 0.5) * w;
-            speed_rows.push(vec![*tau, speed, s[k], maxwell_speed(speed)]);
-            let cx = -SPEED_MAX + (k as f64 + 0.5) * 2.0 * w;
-            comp_rows.push(vec![*tau, cx, c[k], gaussian(cx)]);
-        }
-    }
-    write_csv(
-        &args.common.out,
-        "speeds.csv",
-        &["collisions_per_particle", "speed", "density", "maxwell"],
-        &speed_rows,
-    )?;
-    write_csv(
-        &args.common.out,
-        "components.csv",
-        &["collisions_per_particle", "c_x", "density", "gaussian"],
-        &comp_rows,
-    )?;
-    let panel = |rows: &[Vec<f64>], theory: &str, x: &str, title: &str| {
-        let mut series = vec![Series::line(
-            theory,
-            rows.iter()
-                .filter(|r| r[0] == first.snapshots[0].0)
-                .map(|r| (r[1], r[3]))
-                .collect(),
-        )];
-        for (tau, _, _) in first.snapshots.iter().skip(1) {
-            series.push(Series::data(
-                format!("τ = {tau:.1}"),
+        write_csv(
+            &args.common.out,
+            "moments.csv",
+            &[
+                "collisions_per_particle",
+                "hard_disk",
+                "hard_disk_stderr",
+                "hard_disk_theory",
+                "isotropic",
+                "isotropic_stderr",
+                "isotropic_theory",
+            ],
+            &rows,
+        )?;
+        let log = |x: f64| x.max(1e-12).log10();
+        let mut series = Vec::new();
+        for (r, name) in ["hard disk", "isotropic"].iter().enumerate() {
+            series.push(Series::line(
+                format!("{name}: exp(−λτ), λ = {:.4}", rules[r].fourth_moment_rate()),
                 rows.iter()
-                    .filter(|r| r[0] == *tau)
-                    .map(|r| (r[1], r[2]))
+                    .map(|row| (row[0], log(row[3 + 3 * r])))
+                    .collect(),
+            ));
+            series.push(Series::data(
+                format!("{name}: measured, {replicas} replicas"),
+                rows.iter()
+                    .step_by(5)
+                    .filter(|row| row[1 + 3 * r] > 0.0)
+                    .map(|row| (row[0], log(row[1 + 3 * r])))
                     .collect(),
                 None,
             ));
         }
         Chart {
-            title: title.into(),
-            x_label: x.into(),
-            y_label: "probability density".into(),
+            title: format!("Relaxation of the fourth moment, N = {n}"),
+            x_label: "collisions per particle τ".into(),
+            y_label: "log₁₀ [(2m₂² − m₄)/(2m₂² − m₄)₀]".into(),
             series,
         }
-    };
-    Panels {
-        charts: vec![
-            panel(
-                &speed_rows,
-                "Maxwell, 2D",
-                "speed |c| (√(k_B T/m))",
-                "Speeds",
-            ),
-            panel(&comp_rows, "Gaussian", "c_x (√(k_B T/m))", "One component"),
-        ],
-        columns: 2,
-    }
-    .write(&args.common.out, "distributions")?;
+        .write(&args.common.out, "moments")?;
 
-    let total: u64 = runs.iter().map(|(_, x)| x.collisions).sum();
-    let busy: f64 = runs.iter().map(|(_, x)| x.seconds).sum();
-    let drift = runs.iter().map(|(_, x)| x.drift).fold(0.0, f64::max);
-    let mut summary = Summary::default();
-    summary.input("n", n);
-    summary.input("rule", format!("{:?}", args.rule));
-    summary.input("start", format!("{:?}", args.start));
-    summary.input("pairs", format!("{:?}", args.pairs));
-    summary.input("collisions_per_particle", tau_max);
-    summary.input("replicas", replicas);
-    summary.input("seed", args.common.seed);
-    summary.input("quick", args.common.quick);
-    summary.run("collisions", total);
-    summary.run("wall_seconds", wall);
-    summary.run("collisions_per_second_per_core", total as f64 / busy);
-    summary.run("energy_drift_max", drift);
-    for &(rule, m, s) in &rates {
-        let key = match rule {
-            Scattering::HardDisk => "fourth_moment_rate_hard_disk",
-            Scattering::Isotropic => "fourth_moment_rate_isotropic",
-        };
-        let source = format!(
-            "slope of ln(2m₂² − m₄) against collisions per particle, {replicas} replicas; \
-             reference: λ = (1 − ⟨cos 2ψ⟩)/4 for pairs chosen uniformly (book, maxwellization)"
-        );
-        let uniform = args.pairs == Pairs::Uniform;
-        let theory = uniform.then(|| rule.fourth_moment_rate());
-        let h = || Headline::measured((m, s), theory, &source);
-        summary.result(key, h());
-        if rule == chosen {
-            summary.result("fourth_moment_rate", h());
-        }
-        let r = rules.iter().position(|&x| x == rule).unwrap();
-        let values: Vec<f64> = of_rule(r).map(|x| x.anisotropy_rate).collect();
-        if values.iter().all(|a| a.is_finite()) {
-            let (a, e) = mean_stderr(&values);
-            let e = e.unwrap_or(f64::NAN);
-            let theory = uniform.then(|| rule.anisotropy_rate());
-            summary.result(
-                &key.replace("fourth_moment", "anisotropy"),
-                Headline::measured(
-                    (a, e),
-                    theory,
-                    "slope of ln⟨c_x² − c_y²⟩ against collisions per particle; reference: \
-                     (1 − ⟨cos 2ψ⟩)/2 for pairs chosen uniformly",
+        // H and the snapshots, from the first replica of the chosen rule
+        let r_chosen = rules.iter().position(|&r| r == chosen).unwrap();
+        let first = runs
+            .iter()
+            .find(|((r, k), _)| *r == r_chosen && *k == 0)
+            .map(|(_, x)| x)
+            .unwrap();
+        let h_eq = h_equilibrium(first.m2);
+        let h_rows: Vec<Vec<f64>> = first
+            .series
+            .iter()
+            .map(|&(t, _, h, _)| vec![t, h, h_eq])
+            .collect();
+        write_csv(
+            &args.common.out,
+            "H.csv",
+            &["collisions_per_particle", "H", "H_equilibrium"],
+            &h_rows,
+        )?;
+        Chart {
+            title: format!("Boltzmann's H, {:?} rule, N = {n}", chosen),
+            x_label: "collisions per particle".into(),
+            y_label: "H = ∫ f ln f d²c".into(),
+            series: vec![
+                Series::line(
+                    "equilibrium −ln(π⟨c²⟩) − 1",
+                    h_rows.iter().map(|r| (r[0], r[2])).collect(),
                 ),
+                Series::data(
+                    "histogram estimate",
+                    h_rows.iter().skip(1).map(|r| (r[0], r[1])).collect(),
+                    None,
+                ),
+            ],
+        }
+        .write(&args.common.out, "H")?;
+        let w = SPEED_MAX / SPEED_BINS as f64;
+        let mut speed_rows = Vec::new();
+        let mut comp_rows = Vec::new();
+        for (tau, s, c) in &first.snapshots {
+            for k in 0..SPEED_BINS {
+                let speed = (k as f64 + 0.5) * w;
+                speed_rows.push(vec![*tau, speed, s[k], maxwell_speed(speed)]);
+                let cx = -SPEED_MAX + (k as f64 + 0.5) * 2.0 * w;
+                comp_rows.push(vec![*tau, cx, c[k], gaussian(cx)]);
+            }
+        }
+        write_csv(
+            &args.common.out,
+            "speeds.csv",
+            &["collisions_per_particle", "speed", "density", "maxwell"],
+            &speed_rows,
+        )?;
+        write_csv(
+            &args.common.out,
+            "components.csv",
+            &["collisions_per_particle", "c_x", "density", "gaussian"],
+            &comp_rows,
+        )?;
+        let panel = |rows: &[Vec<f64>], theory: &str, x: &str, title: &str| {
+            let mut series = vec![Series::line(
+                theory,
+                rows.iter()
+                    .filter(|r| r[0] == first.snapshots[0].0)
+                    .map(|r| (r[1], r[3]))
+                    .collect(),
+            )];
+            for (tau, _, _) in first.snapshots.iter().skip(1) {
+                series.push(Series::data(
+                    format!("τ = {tau:.1}"),
+                    rows.iter()
+                        .filter(|r| r[0] == *tau)
+                        .map(|r| (r[1], r[2]))
+                        .collect(),
+                    None,
+                ));
+            }
+            Chart {
+                title: title.into(),
+                x_label: x.into(),
+                y_label: "probability density".into(),
+                series,
+            }
+        };
+        Panels {
+            charts: vec![
+                panel(
+                    &speed_rows,
+                    "Maxwell, 2D",
+                    "speed |c| (√(k_B T/m))",
+                    "Speeds",
+                ),
+                panel(&comp_rows, "Gaussian", "c_x (√(k_B T/m))", "One component"),
+            ],
+            columns: 2,
+        }
+        .write(&args.common.out, "distributions")?;
+
+        let total: u64 = runs.iter().map(|(_, x)| x.collisions).sum();
+        let busy: f64 = runs.iter().map(|(_, x)| x.seconds).sum();
+        let drift = runs.iter().map(|(_, x)| x.drift).fold(0.0, f64::max);
+        let mut summary = Summary::default();
+        summary.input("n", n);
+        summary.input("rule", format!("{:?}", args.rule));
+        summary.input("start", format!("{:?}", args.start));
+        summary.input("pairs", format!("{:?}", args.pairs));
+        summary.input("collisions_per_particle", tau_max);
+        summary.input("replicas", replicas);
+        summary.input("seed", args.common.seed);
+        summary.input("quick", args.common.quick);
+        summary.run("collisions", total);
+        summary.run("wall_seconds", wall);
+        summary.run("collisions_per_second_per_core", total as f64 / busy);
+        summary.run("energy_drift_max", drift);
+        for &(rule, m, s) in &rates {
+            let key = match rule {
+                Scattering::HardDisk => "fourth_moment_rate_hard_disk",
+                Scattering::Isotropic => "fourth_moment_rate_isotropic",
+            };
+            let source = format!(
+                "slope of ln(2m₂² − m₄) against collisions per particle, {replicas} replicas; \
+             reference: λ = (1 − ⟨cos 2ψ⟩)/4 for pairs chosen uniformly (book, maxwellization)"
             );
+            let uniform = args.pairs == Pairs::Uniform;
+            let theory = uniform.then(|| rule.fourth_moment_rate());
+            let h = || Headline::measured((m, s), theory, &source);
+            summary.result(key, h());
+            if rule == chosen {
+                summary.result("fourth_moment_rate", h());
+            }
+            let r = rules.iter().position(|&x| x == rule).unwrap();
+            let values: Vec<f64> = of_rule(r).map(|x| x.anisotropy_rate).collect();
+            if values.iter().all(|a| a.is_finite()) {
+                let (a, e) = mean_stderr(&values);
+                let e = e.unwrap_or(f64::NAN);
+                let theory = uniform.then(|| rule.anisotropy_rate());
+                summary.result(
+                    &key.replace("fourth_moment", "anisotropy"),
+                    Headline::measured(
+                        (a, e),
+                        theory,
+                        "slope of ln⟨c_x² − c_y²⟩ against collisions per particle; reference: \
+                     (1 − ⟨cos 2ψ⟩)/2 for pairs chosen uniformly",
+                    ),
+                );
+                println!(
+                    "  {rule:?}: anisotropy ⟨c_x² − c_y²⟩ rate {a:.4} ± {e:.4} (uniform pairs: {:.4})",
+                    rule.anisotropy_rate()
+                );
+            }
+        }
+        let h_final = first.series.last().unwrap().2;
+        summary.result(
+            "H_final",
+            Headline {
+                value: h_final,
+                stderr: None,
+                reference: Some(h_eq),
+                source:
+                    "histogram estimate of H at the end of the run; reference: the Maxwellian's \
+                     −ln(π⟨c²⟩) − 1"
+                        .into(),
+            },
+        );
+        let path = summary.write(&args.common.out)?;
+        println!(
+            "maxwellization, N = {n}: {total} collisions, {:.1} M/s per core, energy drift {drift:.1e}",
+            total as f64 / busy / 1e6
+        );
+        for (rule, m, s) in &rates {
             println!(
-                "  {rule:?}: anisotropy ⟨c_x² − c_y²⟩ rate {a:.4} ± {e:.4} (uniform pairs: {:.4})",
-                rule.anisotropy_rate()
+                "  {rule:?}: fourth-moment rate {m:.4} ± {s:.4} per collision per particle (uniform pairs: {:.4})",
+                rule.fourth_moment_rate()
             );
         }
-    }
-    let h_final = first.series.last().unwrap().2;
-    summary.result(
-        "H_final",
-        Headline {
-            value: h_final,
-            stderr: None,
-            reference: Some(h_eq),
-            source: "histogram estimate of H at the end of the run; reference: the Maxwellian's \
-                     −ln(π⟨c²⟩) − 1"
-                .into(),
-        },
-    );
-    let path = summary.write(&args.common.out)?;
-    println!(
-        "maxwellization, N = {n}: {total} collisions, {:.1} M/s per core, energy drift {drift:.1e}",
-        total as f64 / busy / 1e6
-    );
-    for (rule, m, s) in &rates {
+        println!("  H at the end {h_final:.4} (equilibrium {h_eq:.4})");
         println!(
-            "  {rule:?}: fourth-moment rate {m:.4} ± {s:.4} per collision per particle (uniform pairs: {:.4})",
-            rule.fourth_moment_rate()
+            "wrote {} and moments.csv, H.csv, speeds.csv, plots",
+            path.display()
         );
+        Ok(())
     }
-    println!("  H at the end {h_final:.4} (equilibrium {h_eq:.4})");
-    println!(
-        "wrote {} and moments.csv, H.csv, speeds.csv, plots",
-        path.display()
-    );
-    Ok(())
+}
+
+fn main() {
+    driver::main::<Args>()
 }

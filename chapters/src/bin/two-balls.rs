@@ -202,155 +202,143 @@ fn validate(args: &Args) -> Result<(usize, usize), InputError> {
 
 impl Study for Args {
     const NAME: &'static str = "two-balls";
-    fn common(&self) -> &Common {
-        &self.common
-    }
-    fn run(&self, driver: &Driver) -> RunResult {
-        study(self, driver)
-    }
-}
+    fn run(&self, _: &Driver) -> RunResult {
+        let args = self;
+        let (ics, hits) = exit_on_input_error(validate(args));
+        let clock = Instant::now();
+        let starts = initial_conditions(args.r, ics, args.common.seed);
+        let (main_sections, worst) = sections(&starts, hits);
+        let seconds = clock.elapsed().as_secs_f64();
 
-fn main() {
-    driver::main::<Args>()
-}
-
-/// The study, from the parsed flags.
-fn study(args: &Args, _: &Driver) -> RunResult {
-    let (ics, hits) = exit_on_input_error(validate(args));
-    let clock = Instant::now();
-    let starts = initial_conditions(args.r, ics, args.common.seed);
-    let (main_sections, worst) = sections(&starts, hits);
-    let seconds = clock.elapsed().as_secs_f64();
-
-    let rows: Vec<Vec<f64>> = main_sections
-        .iter()
-        .enumerate()
-        .flat_map(|(ic, s)| s.iter().map(move |&(x, v)| vec![ic as f64, x, v]))
-        .collect();
-    write_csv(&args.common.out, "section.csv", &["ic", "x2", "v2"], &rows)?;
-    section_chart(
-        args.r,
-        &main_sections,
-        format!("Poincaré section, R = {}, {ics} initial conditions", args.r),
-    )
-    .write(&args.common.out, "section")?;
-
-    if !args.panels.is_empty() {
-        let charts = args
-            .panels
+        let rows: Vec<Vec<f64>> = main_sections
             .iter()
-            .map(|&r| {
-                let (s, _) = sections(&initial_conditions(r, ics, args.common.seed), hits);
-                section_chart(r, &s, format!("R = {r}"))
+            .enumerate()
+            .flat_map(|(ic, s)| s.iter().map(move |&(x, v)| vec![ic as f64, x, v]))
+            .collect();
+        write_csv(&args.common.out, "section.csv", &["ic", "x2", "v2"], &rows)?;
+        section_chart(
+            args.r,
+            &main_sections,
+            format!("Poincaré section, R = {}, {ics} initial conditions", args.r),
+        )
+        .write(&args.common.out, "section")?;
+
+        if !args.panels.is_empty() {
+            let charts = args
+                .panels
+                .iter()
+                .map(|&r| {
+                    let (s, _) = sections(&initial_conditions(r, ics, args.common.seed), hits);
+                    section_chart(r, &s, format!("R = {r}"))
+                })
+                .collect();
+            Panels { charts, columns: 2 }.write(&args.common.out, "sections")?;
+        }
+
+        // speed against accuracy, on a few of the same initial conditions
+        let compared = &starts[..starts.len().min(4)];
+        let compare_hits = hits.min(2000);
+        let mut methods = vec![exit_on_input_error(compare(compared, compare_hits, None))];
+        for scheme in [Scheme::Euler, Scheme::Verlet] {
+            for &dt in &args.steps {
+                let m = compare(compared, compare_hits, Some((scheme, dt)));
+                methods.push(exit_on_input_error(m));
+            }
+        }
+        let rows: Vec<Vec<f64>> = methods
+            .iter()
+            .map(|m| {
+                let (scheme, dt) = match m.scheme {
+                    None => (0.0, 0.0),
+                    Some((Scheme::Euler, dt)) => (1.0, dt),
+                    Some((Scheme::Verlet, dt)) => (2.0, dt),
+                };
+                vec![
+                    scheme,
+                    dt,
+                    m.seconds_per_hit,
+                    m.steps_per_hit,
+                    m.energy_error_max,
+                    m.energy_error_mean,
+                    m.outside_fraction,
+                ]
             })
             .collect();
-        Panels { charts, columns: 2 }.write(&args.common.out, "sections")?;
-    }
-
-    // speed against accuracy, on a few of the same initial conditions
-    let compared = &starts[..starts.len().min(4)];
-    let compare_hits = hits.min(2000);
-    let mut methods = vec![exit_on_input_error(compare(compared, compare_hits, None))];
-    for scheme in [Scheme::Euler, Scheme::Verlet] {
-        for &dt in &args.steps {
-            let m = compare(compared, compare_hits, Some((scheme, dt)));
-            methods.push(exit_on_input_error(m));
-        }
-    }
-    let rows: Vec<Vec<f64>> = methods
-        .iter()
-        .map(|m| {
-            let (scheme, dt) = match m.scheme {
-                None => (0.0, 0.0),
-                Some((Scheme::Euler, dt)) => (1.0, dt),
-                Some((Scheme::Verlet, dt)) => (2.0, dt),
-            };
-            vec![
-                scheme,
-                dt,
-                m.seconds_per_hit,
-                m.steps_per_hit,
-                m.energy_error_max,
-                m.energy_error_mean,
-                m.outside_fraction,
-            ]
-        })
-        .collect();
-    write_csv(
-        &args.common.out,
-        "tradeoff.csv",
-        &[
-            "method",
-            "dt",
-            "seconds_per_hit",
-            "steps_per_hit",
-            "energy_error_max",
-            "energy_error_mean",
-            "outside_fraction",
-        ],
-        &rows,
-    )?;
-    let log = |x: f64| x.max(1e-17).log10();
-    let curve = |scheme: Scheme| -> Vec<(f64, f64)> {
-        methods
-            .iter()
-            .filter(|m| m.scheme.is_some_and(|(s, _)| s == scheme))
-            .map(|m| (log(m.steps_per_hit), log(m.energy_error_mean)))
-            .collect()
-    };
-    Chart {
-        title: "Section energy error against cost".into(),
-        x_label: "log₁₀ (events or steps per floor hit)".into(),
-        y_label: "log₁₀ mean |E_section − 1|".into(),
-        series: vec![
-            Series::data(
-                "explicit Euler, one point per dt",
-                curve(Scheme::Euler),
-                None,
-            ),
-            Series::data(
-                "velocity Verlet, one point per dt",
-                curve(Scheme::Verlet),
-                None,
-            ),
-            Series::data(
-                "event driven (exact flights)",
-                vec![(
-                    log(methods[0].steps_per_hit),
-                    log(methods[0].energy_error_mean),
-                )],
-                None,
-            ),
-        ],
-    }
-    .write(&args.common.out, "tradeoff")?;
-
-    let mut summary = Summary::default();
-    summary.input("r", args.r);
-    summary.input("ics", ics);
-    summary.input("hits", hits);
-    summary.input("panels", args.panels.clone());
-    summary.input("steps", args.steps.clone());
-    summary.input("seed", args.common.seed);
-    summary.input("quick", args.common.quick);
-    let floor_hits = (ics * hits) as u64;
-    summary.run("floor_hits", floor_hits);
-    summary.run("wall_seconds", seconds);
-    summary.run("hits_per_second", floor_hits as f64 / seconds);
-    summary.result(
-        "energy_error_max",
-        Headline {
-            value: worst,
-            stderr: None,
-            reference: Some(0.0),
-            source: "largest |E − 1| over all floor hits; exact flights conserve E = 1".into(),
-        },
-    );
-    for m in &methods[1..] {
-        let Some((scheme, dt)) = m.scheme else {
-            continue;
+        write_csv(
+            &args.common.out,
+            "tradeoff.csv",
+            &[
+                "method",
+                "dt",
+                "seconds_per_hit",
+                "steps_per_hit",
+                "energy_error_max",
+                "energy_error_mean",
+                "outside_fraction",
+            ],
+            &rows,
+        )?;
+        let log = |x: f64| x.max(1e-17).log10();
+        let curve = |scheme: Scheme| -> Vec<(f64, f64)> {
+            methods
+                .iter()
+                .filter(|m| m.scheme.is_some_and(|(s, _)| s == scheme))
+                .map(|m| (log(m.steps_per_hit), log(m.energy_error_mean)))
+                .collect()
         };
+        Chart {
+            title: "Section energy error against cost".into(),
+            x_label: "log₁₀ (events or steps per floor hit)".into(),
+            y_label: "log₁₀ mean |E_section − 1|".into(),
+            series: vec![
+                Series::data(
+                    "explicit Euler, one point per dt",
+                    curve(Scheme::Euler),
+                    None,
+                ),
+                Series::data(
+                    "velocity Verlet, one point per dt",
+                    curve(Scheme::Verlet),
+                    None,
+                ),
+                Series::data(
+                    "event driven (exact flights)",
+                    vec![(
+                        log(methods[0].steps_per_hit),
+                        log(methods[0].energy_error_mean),
+                    )],
+                    None,
+                ),
+            ],
+        }
+        .write(&args.common.out, "tradeoff")?;
+
+        let mut summary = Summary::default();
+        summary.input("r", args.r);
+        summary.input("ics", ics);
+        summary.input("hits", hits);
+        summary.input("panels", args.panels.clone());
+        summary.input("steps", args.steps.clone());
+        summary.input("seed", args.common.seed);
+        summary.input("quick", args.common.quick);
+        let floor_hits = (ics * hits) as u64;
+        summary.run("floor_hits", floor_hits);
+        summary.run("wall_seconds", seconds);
+        summary.run("hits_per_second", floor_hits as f64 / seconds);
         summary.result(
+            "energy_error_max",
+            Headline {
+                value: worst,
+                stderr: None,
+                reference: Some(0.0),
+                source: "largest |E − 1| over all floor hits; exact flights conserve E = 1".into(),
+            },
+        );
+        for m in &methods[1..] {
+            let Some((scheme, dt)) = m.scheme else {
+                continue;
+            };
+            summary.result(
             &format!("{scheme:?}_energy_error_mean_dt_{dt}").to_lowercase(),
             Headline {
                 value: m.energy_error_mean,
@@ -366,30 +354,35 @@ fn study(args: &Args, _: &Driver) -> RunResult {
                 ),
             },
         );
-        // the cost is a fact of the run, not a result: it changes from one run to the next
-        summary.run(
-            &format!("{scheme:?}_seconds_per_hit_dt_{dt}").to_lowercase(),
-            m.seconds_per_hit,
-        );
-    }
-    let path = summary.write(&args.common.out)?;
-    println!(
-        "two balls, R = {}: {floor_hits} floor hits in {seconds:.2} s; max |E − 1| = {worst:.1e}",
-        args.r
-    );
-    for m in &methods {
+            // the cost is a fact of the run, not a result: it changes from one run to the next
+            summary.run(
+                &format!("{scheme:?}_seconds_per_hit_dt_{dt}").to_lowercase(),
+                m.seconds_per_hit,
+            );
+        }
+        let path = summary.write(&args.common.out)?;
         println!(
-            "  {:<22} {:8.1} steps/hit, {:.2e} s/hit, mean |E_section − 1| = {:.2e}, {:5.1} % above the parabola",
-            m.name(),
-            m.steps_per_hit,
-            m.seconds_per_hit,
-            m.energy_error_mean,
-            100.0 * m.outside_fraction
+            "two balls, R = {}: {floor_hits} floor hits in {seconds:.2} s; max |E − 1| = {worst:.1e}",
+            args.r
         );
+        for m in &methods {
+            println!(
+                "  {:<22} {:8.1} steps/hit, {:.2e} s/hit, mean |E_section − 1| = {:.2e}, {:5.1} % above the parabola",
+                m.name(),
+                m.steps_per_hit,
+                m.seconds_per_hit,
+                m.energy_error_mean,
+                100.0 * m.outside_fraction
+            );
+        }
+        println!(
+            "wrote {} and section.csv, tradeoff.csv, plots",
+            path.display()
+        );
+        Ok(())
     }
-    println!(
-        "wrote {} and section.csv, tradeoff.csv, plots",
-        path.display()
-    );
-    Ok(())
+}
+
+fn main() {
+    driver::main::<Args>()
 }

@@ -86,188 +86,181 @@ fn check(args: &Args) -> Result<(), InputError> {
 
 impl Study for Args {
     const NAME: &'static str = "bench";
-    fn common(&self) -> &Common {
-        &self.common
-    }
     fn check(&self) -> Result<(), InputError> {
         check(self)
     }
     fn run(&self, driver: &Driver) -> RunResult {
-        study(self, driver)
-    }
-}
-
-fn main() {
-    driver::main::<Args>()
-}
-
-/// The study, from the parsed flags.
-fn study(args: &Args, driver: &Driver) -> RunResult {
-    if args.sweep {
-        return sweep::sweep(args);
-    }
-    if args.soft {
-        return soft::soft(args);
-    }
-    let (n_max, floor) = if args.common.quick {
-        (args.n_max.min(10_000), 50_000)
-    } else {
-        (args.n_max, 500_000)
-    };
-    let sizes: Vec<usize> = (2..=7)
-        .map(|k| 10usize.pow(k))
-        .filter(|&n| n <= n_max)
-        .collect();
-    let clock = Instant::now();
-    let mut points = Vec::new();
-    let bar = driver.steps(
-        (args.densities.len() * sizes.len()) as u64,
-        "sizes and densities",
-    );
-    for &density in &args.densities {
-        for &n in &sizes {
-            let collisions = (args.collisions_per_disk * n as u64).max(floor);
-            let run = |p: Result<Point, InputError>| exit_on_input_error(p);
-            points.push(run(measure::<Cbt4>(
-                "cbt4",
-                n,
-                density,
-                collisions,
-                args.common.seed,
-            )));
-            points.push(run(measure::<Cbt>(
-                "cbt",
-                n,
-                density,
-                collisions,
-                args.common.seed,
-            )));
-            points.push(run(measure::<LazyHeap>(
-                "heap",
-                n,
-                density,
-                collisions,
-                args.common.seed,
-            )));
-            let calendar =
-                measure::<Calendar>("calendar", n, density, collisions, args.common.seed);
-            points.push(run(calendar));
-            if n <= 3_000 {
-                let scan =
-                    measure::<LinearScan>("scan", n, density, collisions / 10, args.common.seed);
-                points.push(run(scan));
-            }
-            // the O(N²) program is bearable at N = 100 only (it checks 9 images of every pair)
-            if n <= 100 {
-                points.push(run(measure_solution(
+        let args = self;
+        if args.sweep {
+            return sweep::sweep(args);
+        }
+        if args.soft {
+            return soft::soft(args);
+        }
+        let (n_max, floor) = if args.common.quick {
+            (args.n_max.min(10_000), 50_000)
+        } else {
+            (args.n_max, 500_000)
+        };
+        let sizes: Vec<usize> = (2..=7)
+            .map(|k| 10usize.pow(k))
+            .filter(|&n| n <= n_max)
+            .collect();
+        let clock = Instant::now();
+        let mut points = Vec::new();
+        let bar = driver.steps(
+            (args.densities.len() * sizes.len()) as u64,
+            "sizes and densities",
+        );
+        for &density in &args.densities {
+            for &n in &sizes {
+                let collisions = (args.collisions_per_disk * n as u64).max(floor);
+                let run = |p: Result<Point, InputError>| exit_on_input_error(p);
+                points.push(run(measure::<Cbt4>(
+                    "cbt4",
                     n,
                     density,
-                    5 * n as u64,
+                    collisions,
                     args.common.seed,
                 )));
+                points.push(run(measure::<Cbt>(
+                    "cbt",
+                    n,
+                    density,
+                    collisions,
+                    args.common.seed,
+                )));
+                points.push(run(measure::<LazyHeap>(
+                    "heap",
+                    n,
+                    density,
+                    collisions,
+                    args.common.seed,
+                )));
+                let calendar =
+                    measure::<Calendar>("calendar", n, density, collisions, args.common.seed);
+                points.push(run(calendar));
+                if n <= 3_000 {
+                    let scan = measure::<LinearScan>(
+                        "scan",
+                        n,
+                        density,
+                        collisions / 10,
+                        args.common.seed,
+                    );
+                    points.push(run(scan));
+                }
+                // the O(N²) program is bearable at N = 100 only (it checks 9 images of every pair)
+                if n <= 100 {
+                    points.push(run(measure_solution(
+                        n,
+                        density,
+                        5 * n as u64,
+                        args.common.seed,
+                    )));
+                }
+                bar.inc(1);
             }
-            bar.inc(1);
         }
-    }
-    bar.finish_and_clear();
-    let wall = clock.elapsed().as_secs_f64();
-    let rows: Vec<Vec<String>> = points
-        .iter()
-        .map(|p| {
-            vec![
-                p.queue.to_string(),
-                p.n.to_string(),
-                p.density.to_string(),
-                p.rate.to_string(),
-                p.bytes.to_string(),
-                p.stale.to_string(),
-                p.crossings.to_string(),
-                p.cell[0].to_string(),
-                p.cell[1].to_string(),
-            ]
-        })
-        .collect();
-    chapters::output::ensure_dir(&args.common.out)?;
-    let mut w = csv::Writer::from_path(args.common.out.join("scaling.csv"))?;
-    w.write_record([
-        "queue",
-        "n",
-        "density",
-        "collisions_per_second",
-        "bytes_per_particle",
-        "stale_per_collision",
-        "crossings_per_collision",
-        "cell_x",
-        "cell_y",
-    ])?;
-    for r in &rows {
-        w.write_record(r)?;
-    }
-    w.flush()?;
-    let charts = args
-        .densities
-        .iter()
-        .map(|&d| Chart {
-            title: format!("ρ_A = {d}"),
-            x_label: "log₁₀ N".into(),
-            y_label: "million collisions per second".into(),
-            series: QUEUES
-                .iter()
-                .map(|&(q, label)| {
-                    Series::data(
-                        label,
-                        points
-                            .iter()
-                            .filter(|p| p.queue == q && p.density == d)
-                            .map(|p| ((p.n as f64).log10(), p.rate / 1e6))
-                            .collect(),
-                        None,
-                    )
-                })
-                .collect(),
-        })
-        .collect();
-    Panels { charts, columns: 3 }.write(&args.common.out, "scaling")?;
-    // each queue's rate over the default's at each (N, density), measured side by side
-    let others = ["cbt", "heap", "calendar"];
-    let ratios: Vec<Vec<f64>> = points
-        .iter()
-        .filter(|p| p.queue == "cbt4")
-        .map(|d| {
-            let mut row = vec![d.n as f64, d.density];
-            for q in others {
-                let other = points
+        bar.finish_and_clear();
+        let wall = clock.elapsed().as_secs_f64();
+        let rows: Vec<Vec<String>> = points
+            .iter()
+            .map(|p| {
+                vec![
+                    p.queue.to_string(),
+                    p.n.to_string(),
+                    p.density.to_string(),
+                    p.rate.to_string(),
+                    p.bytes.to_string(),
+                    p.stale.to_string(),
+                    p.crossings.to_string(),
+                    p.cell[0].to_string(),
+                    p.cell[1].to_string(),
+                ]
+            })
+            .collect();
+        chapters::output::ensure_dir(&args.common.out)?;
+        let mut w = csv::Writer::from_path(args.common.out.join("scaling.csv"))?;
+        w.write_record([
+            "queue",
+            "n",
+            "density",
+            "collisions_per_second",
+            "bytes_per_particle",
+            "stale_per_collision",
+            "crossings_per_collision",
+            "cell_x",
+            "cell_y",
+        ])?;
+        for r in &rows {
+            w.write_record(r)?;
+        }
+        w.flush()?;
+        let charts = args
+            .densities
+            .iter()
+            .map(|&d| Chart {
+                title: format!("ρ_A = {d}"),
+                x_label: "log₁₀ N".into(),
+                y_label: "million collisions per second".into(),
+                series: QUEUES
                     .iter()
-                    .find(|o| o.queue == q && o.n == d.n && o.density == d.density);
-                row.push(other.map_or(f64::NAN, |o| o.rate / d.rate));
-            }
-            row
-        })
-        .collect();
-    write_csv(
-        &args.common.out,
-        "over_cbt4.csv",
-        &["n", "density", "cbt", "heap", "calendar"],
-        &ratios,
-    )?;
+                    .map(|&(q, label)| {
+                        Series::data(
+                            label,
+                            points
+                                .iter()
+                                .filter(|p| p.queue == q && p.density == d)
+                                .map(|p| ((p.n as f64).log10(), p.rate / 1e6))
+                                .collect(),
+                            None,
+                        )
+                    })
+                    .collect(),
+            })
+            .collect();
+        Panels { charts, columns: 3 }.write(&args.common.out, "scaling")?;
+        // each queue's rate over the default's at each (N, density), measured side by side
+        let others = ["cbt", "heap", "calendar"];
+        let ratios: Vec<Vec<f64>> = points
+            .iter()
+            .filter(|p| p.queue == "cbt4")
+            .map(|d| {
+                let mut row = vec![d.n as f64, d.density];
+                for q in others {
+                    let other = points
+                        .iter()
+                        .find(|o| o.queue == q && o.n == d.n && o.density == d.density);
+                    row.push(other.map_or(f64::NAN, |o| o.rate / d.rate));
+                }
+                row
+            })
+            .collect();
+        write_csv(
+            &args.common.out,
+            "over_cbt4.csv",
+            &["n", "density", "cbt", "heap", "calendar"],
+            &ratios,
+        )?;
 
-    let mut summary = Summary::default();
-    summary.input("n_max", n_max);
-    summary.input("densities", args.densities.clone());
-    summary.input("collisions_per_disk", args.collisions_per_disk);
-    summary.input("seed", args.common.seed);
-    summary.input("quick", args.common.quick);
-    summary.run("wall_seconds", wall);
-    summary.run("cores_per_run", 1);
-    summary.run(
-        "points",
-        Value::Array(points.iter().map(Point::to_json).collect()),
-    );
-    if let Some(p) = points
-        .iter()
-        .find(|p| p.queue == "cbt4" && p.n == 10_000 && p.density == 0.3)
-    {
-        summary.result(
+        let mut summary = Summary::default();
+        summary.input("n_max", n_max);
+        summary.input("densities", args.densities.clone());
+        summary.input("collisions_per_disk", args.collisions_per_disk);
+        summary.input("seed", args.common.seed);
+        summary.input("quick", args.common.quick);
+        summary.run("wall_seconds", wall);
+        summary.run("cores_per_run", 1);
+        summary.run(
+            "points",
+            Value::Array(points.iter().map(Point::to_json).collect()),
+        );
+        if let Some(p) = points
+            .iter()
+            .find(|p| p.queue == "cbt4" && p.n == 10_000 && p.density == 0.3)
+        {
+            summary.result(
             "collisions_per_second_n1e4_rho0.3",
             Headline {
                 value: p.rate,
@@ -278,36 +271,42 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
                         .into(),
             },
         );
-    }
-    // the cost per collision of the largest run of the default queue against that at N = 10³, over
-    // the growth of log N (1 or less: the cost grows no faster than log N)
-    let cbt = points
-        .iter()
-        .filter(|p| p.queue == "cbt4" && p.density == 0.3);
-    if let (Some(small), Some(big)) = (cbt.clone().find(|p| p.n == 1_000), cbt.max_by_key(|p| p.n))
-        && big.n > 1_000
-    {
-        let cost = small.rate / big.rate;
-        let log = (big.n as f64).ln() / 1000f64.ln();
-        summary.run("cost_growth_over_log_n_growth_rho0.3", cost / log);
-    }
-    let path = summary.write(&args.common.out)?;
-    println!("bench ({wall:.0} s):");
-    for p in &points {
+        }
+        // the cost per collision of the largest run of the default queue against that at N = 10³, over
+        // the growth of log N (1 or less: the cost grows no faster than log N)
+        let cbt = points
+            .iter()
+            .filter(|p| p.queue == "cbt4" && p.density == 0.3);
+        if let (Some(small), Some(big)) =
+            (cbt.clone().find(|p| p.n == 1_000), cbt.max_by_key(|p| p.n))
+            && big.n > 1_000
+        {
+            let cost = small.rate / big.rate;
+            let log = (big.n as f64).ln() / 1000f64.ln();
+            summary.run("cost_growth_over_log_n_growth_rho0.3", cost / log);
+        }
+        let path = summary.write(&args.common.out)?;
+        println!("bench ({wall:.0} s):");
+        for p in &points {
+            println!(
+                "  {:>8} N = {:>7} ρ_A = {:.2}: {:6.3} M/s, {:.0} bytes/disk, {:.2} stale and {:.2} crossings per collision",
+                p.queue,
+                p.n,
+                p.density,
+                p.rate / 1e6,
+                p.bytes,
+                p.stale,
+                p.crossings
+            );
+        }
         println!(
-            "  {:>8} N = {:>7} ρ_A = {:.2}: {:6.3} M/s, {:.0} bytes/disk, {:.2} stale and {:.2} crossings per collision",
-            p.queue,
-            p.n,
-            p.density,
-            p.rate / 1e6,
-            p.bytes,
-            p.stale,
-            p.crossings
+            "wrote {} and scaling.csv, over_cbt4.csv, scaling.png",
+            path.display()
         );
+        Ok(())
     }
-    println!(
-        "wrote {} and scaling.csv, over_cbt4.csv, scaling.png",
-        path.display()
-    );
-    Ok(())
+}
+
+fn main() {
+    driver::main::<Args>()
 }

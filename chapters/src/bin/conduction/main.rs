@@ -176,12 +176,6 @@ impl Study for Args {
         "quick", "fr_star",
     ];
     const RESUME_ACCEPTS: &'static str = "--collisions, --out and --checkpoint";
-    fn common(&self) -> &Common {
-        &self.common
-    }
-    fn saving(&self) -> Option<&checkpoint::Flags> {
-        Some(&self.saving)
-    }
     fn check(&self) -> Result<(), InputError> {
         if self.sweep.is_some()
             && (self.saving.checkpoint.is_some() || self.saving.resume.is_some())

@@ -126,12 +126,6 @@ impl Study for Args {
         "seed",
         "quick",
     ];
-    fn common(&self) -> &Common {
-        &self.common
-    }
-    fn saving(&self) -> Option<&checkpoint::Flags> {
-        Some(&self.saving)
-    }
     fn check(&self) -> Result<(), InputError> {
         if !self.merge.is_empty() {
             return Ok(());

@@ -64,12 +64,6 @@ impl Study for Args {
         &["n", "density", "relax", "blocks", "seed", "quick"];
     const RESUME_ACCEPTS: &'static str = "--collisions (the new total), --out and --checkpoint";
 
-    fn common(&self) -> &Common {
-        &self.common
-    }
-    fn saving(&self) -> Option<&checkpoint::Flags> {
-        Some(&self.saving)
-    }
     fn check(&self) -> Result<(), InputError> {
         if self.sweep && (self.saving.checkpoint.is_some() || self.saving.resume.is_some()) {
             return Err(InputError::Contradiction(

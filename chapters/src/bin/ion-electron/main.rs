@@ -88,76 +88,226 @@ fn check(args: &Args) -> Result<(), InputError> {
 
 impl Study for Args {
     const NAME: &'static str = "ion-electron";
-    fn common(&self) -> &Common {
-        &self.common
-    }
     fn check(&self) -> Result<(), InputError> {
         check(self)
     }
     fn run(&self, driver: &Driver) -> RunResult {
-        study(self, driver)
-    }
-}
+        let args = self;
+        let (n, plan) = if args.common.quick {
+            (
+                args.n.min(256),
+                (args.relax.min(20), args.collisions.min(40)),
+            )
+        } else {
+            (args.n, (args.relax, args.collisions))
+        };
+        exit_on_input_error(build(n, args.density, args.common.seed).map(|_| ()));
+        let densities: Vec<f64> = if args.map {
+            vec![0.1, 0.2, args.density, 0.4, 0.5]
+        } else {
+            vec![args.density]
+        };
+        let clock = Instant::now();
+        let stages = (densities.len() * args.temperatures.len()) as u64;
+        let bar = driver.steps(stages, "stages");
+        let runs: Vec<Vec<Stage>> = densities
+            .par_iter()
+            .map(|&rho| cool(args, rho, plan, n, &bar))
+            .collect();
+        bar.finish_and_clear();
+        let wall = clock.elapsed().as_secs_f64();
+        let main_run = runs
+            .iter()
+            .find(|r| r[0].density == args.density)
+            .expect("the main density");
+        let last = main_run.last().expect("at least one stage");
 
-fn main() {
-    driver::main::<Args>()
-}
+        let w = R_MAX / RDF_BINS as f64;
+        let rows: Vec<Vec<f64>> = (0..RDF_BINS)
+            .map(|k| {
+                vec![
+                    (k as f64 + 0.5) * w,
+                    last.rdf[0][k],
+                    last.rdf[1][k],
+                    last.rdf[2][k],
+                ]
+            })
+            .collect();
+        write_csv(
+            &args.common.out,
+            "rdf.csv",
+            &["r", "g_AA", "g_AB", "g_BB"],
+            &rows,
+        )?;
+        let stage_rows: Vec<Vec<f64>> = runs
+            .iter()
+            .flatten()
+            .map(|s| {
+                vec![
+                    s.density,
+                    s.target,
+                    s.temperature,
+                    s.energy.0,
+                    s.energy.1,
+                    s.diffusion.0,
+                    s.diffusion.1,
+                    s.psi6.0,
+                    s.psi6.1,
+                    s.psi4.0,
+                    s.psi4.1,
+                ]
+            })
+            .collect();
+        write_csv(
+            &args.common.out,
+            "stages.csv",
+            &[
+                "density",
+                "T_target",
+                "T",
+                "U_per_particle",
+                "U_stderr",
+                "diffusion",
+                "diffusion_stderr",
+                "psi6",
+                "psi6_stderr",
+                "psi4",
+                "psi4_stderr",
+            ],
+            &stage_rows,
+        )?;
+        let rdf_chart = |s: &Stage| Chart {
+            title: format!("k_BT/ε = {:.2} ({})", s.temperature, phase(s)),
+            x_label: "r (σ)".into(),
+            y_label: "g(r)".into(),
+            series: ["g_AA", "g_AB", "g_BB"]
+                .iter()
+                .enumerate()
+                .map(|(k, name)| {
+                    Series::line(
+                        *name,
+                        (0..RDF_BINS)
+                            .map(|b| ((b as f64 + 0.5) * w, s.rdf[k][b]))
+                            .collect(),
+                    )
+                })
+                .collect(),
+        };
+        let picks = [0, main_run.len() / 2, main_run.len() - 1];
+        Panels {
+            charts: picks.iter().map(|&k| rdf_chart(&main_run[k])).collect(),
+            columns: 3,
+        }
+        .write(&args.common.out, "rdf")?;
+        let snap = |s: &Stage| Chart {
+            title: format!("k_BT/ε = {:.2}", s.temperature),
+            x_label: "x (σ)".into(),
+            y_label: "y (σ)".into(),
+            series: ["A", "B"]
+                .iter()
+                .enumerate()
+                .map(|(k, name)| {
+                    Series::data(
+                        *name,
+                        s.snapshot
+                            .iter()
+                            .filter(|p| p.1 == k)
+                            .map(|p| (p.0.x, p.0.y))
+                            .collect(),
+                        None,
+                    )
+                })
+                .collect(),
+        };
+        Panels {
+            charts: picks.iter().map(|&k| snap(&main_run[k])).collect(),
+            columns: 3,
+        }
+        .write(&args.common.out, "snapshots")?;
+        let against_t = |f: fn(&Stage) -> (f64, f64), label: &str| Chart {
+            title: format!("{label} against temperature"),
+            x_label: "k_BT/ε".into(),
+            y_label: label.into(),
+            series: runs
+                .iter()
+                .map(|r| {
+                    Series::data(
+                        format!("ρ_A = {}", r[0].density),
+                        r.iter().map(|s| (s.temperature, f(s).0)).collect(),
+                        Some(r.iter().map(|s| f(s).1).collect()),
+                    )
+                })
+                .collect(),
+        };
+        Panels {
+            charts: vec![
+                against_t(|s| s.energy, "U/(Nε)"),
+                against_t(|s| s.diffusion, "D (σ√(ε/m))"),
+                against_t(|s| s.psi6, "⟨|ψ₆|⟩"),
+            ],
+            columns: 3,
+        }
+        .write(&args.common.out, "phases")?;
 
-/// The study, from the parsed flags.
-fn study(args: &Args, driver: &Driver) -> RunResult {
-    let (n, plan) = if args.common.quick {
-        (
-            args.n.min(256),
-            (args.relax.min(20), args.collisions.min(40)),
-        )
-    } else {
-        (args.n, (args.relax, args.collisions))
-    };
-    exit_on_input_error(build(n, args.density, args.common.seed).map(|_| ()));
-    let densities: Vec<f64> = if args.map {
-        vec![0.1, 0.2, args.density, 0.4, 0.5]
-    } else {
-        vec![args.density]
-    };
-    let clock = Instant::now();
-    let stages = (densities.len() * args.temperatures.len()) as u64;
-    let bar = driver.steps(stages, "stages");
-    let runs: Vec<Vec<Stage>> = densities
-        .par_iter()
-        .map(|&rho| cool(args, rho, plan, n, &bar))
-        .collect();
-    bar.finish_and_clear();
-    let wall = clock.elapsed().as_secs_f64();
-    let main_run = runs
-        .iter()
-        .find(|r| r[0].density == args.density)
-        .expect("the main density");
-    let last = main_run.last().expect("at least one stage");
+        // the phase map: every stage at (ρ_A, T), by its label
+        Chart {
+            title: "Phase map of the ion–electron model (labels from D and U/N)".into(),
+            x_label: "area density ρ_A".into(),
+            y_label: "k_BT/ε".into(),
+            series: ["gas", "liquid", "solid"]
+                .iter()
+                .map(|&label| {
+                    Series::data(
+                        label,
+                        runs.iter()
+                            .flatten()
+                            .filter(|s| phase(s) == label)
+                            .map(|s| (s.density, s.temperature))
+                            .collect(),
+                        None,
+                    )
+                })
+                .collect(),
+        }
+        .write(&args.common.out, "phase_map")?;
 
-    let w = R_MAX / RDF_BINS as f64;
-    let rows: Vec<Vec<f64>> = (0..RDF_BINS)
-        .map(|k| {
-            vec![
-                (k as f64 + 0.5) * w,
-                last.rdf[0][k],
-                last.rdf[1][k],
-                last.rdf[2][k],
-            ]
-        })
-        .collect();
-    write_csv(
-        &args.common.out,
-        "rdf.csv",
-        &["r", "g_AA", "g_AB", "g_BB"],
-        &rows,
-    )?;
-    let stage_rows: Vec<Vec<f64>> = runs
-        .iter()
-        .flatten()
-        .map(|s| {
-            vec![
+        let total: u64 = runs.iter().flatten().map(|s| s.collisions).sum();
+        let mut summary = Summary::default();
+        summary.input("n", n);
+        summary.input("density", args.density);
+        summary.input("temperatures", args.temperatures.clone());
+        summary.input("relax_collisions_per_particle", plan.0);
+        summary.input("collisions_per_particle", plan.1);
+        summary.input("blocks", args.blocks);
+        summary.input("map", args.map);
+        summary.input("seed", args.common.seed);
+        summary.input("quick", args.common.quick);
+        summary.run("collisions", total);
+        summary.run("wall_seconds", wall);
+        summary.run("collisions_per_second", total as f64 / wall);
+        let headline = |x: (f64, f64), what: &str| {
+            let source = format!(
+                "{what} at the coldest stage (k_BT/ε = {:.3}), ρ_A = {}; block errors",
+                last.temperature, args.density
+            );
+            Headline::measured(x, None, &source)
+        };
+        summary.result(
+            "potential_energy_per_particle",
+            headline(last.energy, "time-averaged U/(Nε)"),
+        );
+        summary.result("diffusion", headline(last.diffusion, "MSD/(4t)"));
+        summary.result("psi6", headline(last.psi6, "mean |ψ₆| of like neighbours"));
+        summary.result(
+            "psi4",
+            headline(last.psi4, "mean |ψ₄| of unlike neighbours"),
+        );
+        let path = summary.write(&args.common.out)?;
+        println!("ion–electron model, N = {n}: {total} collisions in {wall:.1} s");
+        for s in runs.iter().flatten() {
+            println!(
+                "  ρ_A = {:.2}  T = {:.3}: U/N = {:+.4} ± {:.4}, D = {:.4} ± {:.4}, ψ₆ = {:.3} ± {:.3}, ψ₄ = {:.3}  {}  ({:.1} s)",
                 s.density,
-                s.target,
                 s.temperature,
                 s.energy.0,
                 s.energy.1,
@@ -166,174 +316,17 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
                 s.psi6.0,
                 s.psi6.1,
                 s.psi4.0,
-                s.psi4.1,
-            ]
-        })
-        .collect();
-    write_csv(
-        &args.common.out,
-        "stages.csv",
-        &[
-            "density",
-            "T_target",
-            "T",
-            "U_per_particle",
-            "U_stderr",
-            "diffusion",
-            "diffusion_stderr",
-            "psi6",
-            "psi6_stderr",
-            "psi4",
-            "psi4_stderr",
-        ],
-        &stage_rows,
-    )?;
-    let rdf_chart = |s: &Stage| Chart {
-        title: format!("k_BT/ε = {:.2} ({})", s.temperature, phase(s)),
-        x_label: "r (σ)".into(),
-        y_label: "g(r)".into(),
-        series: ["g_AA", "g_AB", "g_BB"]
-            .iter()
-            .enumerate()
-            .map(|(k, name)| {
-                Series::line(
-                    *name,
-                    (0..RDF_BINS)
-                        .map(|b| ((b as f64 + 0.5) * w, s.rdf[k][b]))
-                        .collect(),
-                )
-            })
-            .collect(),
-    };
-    let picks = [0, main_run.len() / 2, main_run.len() - 1];
-    Panels {
-        charts: picks.iter().map(|&k| rdf_chart(&main_run[k])).collect(),
-        columns: 3,
+                phase(s),
+                s.seconds
+            );
+        }
+        println!("wrote {} and rdf.csv, stages.csv, plots", path.display());
+        Ok(())
     }
-    .write(&args.common.out, "rdf")?;
-    let snap = |s: &Stage| Chart {
-        title: format!("k_BT/ε = {:.2}", s.temperature),
-        x_label: "x (σ)".into(),
-        y_label: "y (σ)".into(),
-        series: ["A", "B"]
-            .iter()
-            .enumerate()
-            .map(|(k, name)| {
-                Series::data(
-                    *name,
-                    s.snapshot
-                        .iter()
-                        .filter(|p| p.1 == k)
-                        .map(|p| (p.0.x, p.0.y))
-                        .collect(),
-                    None,
-                )
-            })
-            .collect(),
-    };
-    Panels {
-        charts: picks.iter().map(|&k| snap(&main_run[k])).collect(),
-        columns: 3,
-    }
-    .write(&args.common.out, "snapshots")?;
-    let against_t = |f: fn(&Stage) -> (f64, f64), label: &str| Chart {
-        title: format!("{label} against temperature"),
-        x_label: "k_BT/ε".into(),
-        y_label: label.into(),
-        series: runs
-            .iter()
-            .map(|r| {
-                Series::data(
-                    format!("ρ_A = {}", r[0].density),
-                    r.iter().map(|s| (s.temperature, f(s).0)).collect(),
-                    Some(r.iter().map(|s| f(s).1).collect()),
-                )
-            })
-            .collect(),
-    };
-    Panels {
-        charts: vec![
-            against_t(|s| s.energy, "U/(Nε)"),
-            against_t(|s| s.diffusion, "D (σ√(ε/m))"),
-            against_t(|s| s.psi6, "⟨|ψ₆|⟩"),
-        ],
-        columns: 3,
-    }
-    .write(&args.common.out, "phases")?;
+}
 
-    // the phase map: every stage at (ρ_A, T), by its label
-    Chart {
-        title: "Phase map of the ion–electron model (labels from D and U/N)".into(),
-        x_label: "area density ρ_A".into(),
-        y_label: "k_BT/ε".into(),
-        series: ["gas", "liquid", "solid"]
-            .iter()
-            .map(|&label| {
-                Series::data(
-                    label,
-                    runs.iter()
-                        .flatten()
-                        .filter(|s| phase(s) == label)
-                        .map(|s| (s.density, s.temperature))
-                        .collect(),
-                    None,
-                )
-            })
-            .collect(),
-    }
-    .write(&args.common.out, "phase_map")?;
-
-    let total: u64 = runs.iter().flatten().map(|s| s.collisions).sum();
-    let mut summary = Summary::default();
-    summary.input("n", n);
-    summary.input("density", args.density);
-    summary.input("temperatures", args.temperatures.clone());
-    summary.input("relax_collisions_per_particle", plan.0);
-    summary.input("collisions_per_particle", plan.1);
-    summary.input("blocks", args.blocks);
-    summary.input("map", args.map);
-    summary.input("seed", args.common.seed);
-    summary.input("quick", args.common.quick);
-    summary.run("collisions", total);
-    summary.run("wall_seconds", wall);
-    summary.run("collisions_per_second", total as f64 / wall);
-    let headline = |x: (f64, f64), what: &str| {
-        let source = format!(
-            "{what} at the coldest stage (k_BT/ε = {:.3}), ρ_A = {}; block errors",
-            last.temperature, args.density
-        );
-        Headline::measured(x, None, &source)
-    };
-    summary.result(
-        "potential_energy_per_particle",
-        headline(last.energy, "time-averaged U/(Nε)"),
-    );
-    summary.result("diffusion", headline(last.diffusion, "MSD/(4t)"));
-    summary.result("psi6", headline(last.psi6, "mean |ψ₆| of like neighbours"));
-    summary.result(
-        "psi4",
-        headline(last.psi4, "mean |ψ₄| of unlike neighbours"),
-    );
-    let path = summary.write(&args.common.out)?;
-    println!("ion–electron model, N = {n}: {total} collisions in {wall:.1} s");
-    for s in runs.iter().flatten() {
-        println!(
-            "  ρ_A = {:.2}  T = {:.3}: U/N = {:+.4} ± {:.4}, D = {:.4} ± {:.4}, ψ₆ = {:.3} ± {:.3}, ψ₄ = {:.3}  {}  ({:.1} s)",
-            s.density,
-            s.temperature,
-            s.energy.0,
-            s.energy.1,
-            s.diffusion.0,
-            s.diffusion.1,
-            s.psi6.0,
-            s.psi6.1,
-            s.psi4.0,
-            phase(s),
-            s.seconds
-        );
-    }
-    println!("wrote {} and rdf.csv, stages.csv, plots", path.display());
-    Ok(())
+fn main() {
+    driver::main::<Args>()
 }
 
 #[cfg(test)]

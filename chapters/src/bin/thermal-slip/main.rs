@@ -100,12 +100,6 @@ impl Study for Args {
         "seed",
         "quick",
     ];
-    fn common(&self) -> &Common {
-        &self.common
-    }
-    fn saving(&self) -> Option<&checkpoint::Flags> {
-        Some(&self.saving)
-    }
     fn check(&self) -> Result<(), InputError> {
         check_schedule(
             self.runs,
