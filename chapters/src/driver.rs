@@ -244,14 +244,15 @@ fn parse<S: Study>() -> (S, Driver) {
     let refuse = crate::refuse_arguments;
     let default_out: &'static str = Box::leak(format!("out/{}", S::NAME).into_boxed_str());
     let command = S::command().mut_arg("out", |a| a.default_value(default_out).required(false));
+    // a study that can be saved flattens the checkpoint flags; the others have no --resume
+    let saves = command
+        .get_arguments()
+        .any(|a| a.get_id() == "checkpoint_every");
     let matches = command.try_get_matches().unwrap_or_else(|e| refuse(e));
     let args = S::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e));
     let common = Common::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e));
-    // a study that can be saved flattens the checkpoint flags; the others have no --resume
-    let saving = matches
-        .try_get_one::<f64>("checkpoint_every")
-        .is_ok()
-        .then(|| checkpoint::Flags::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e)));
+    let saving =
+        saves.then(|| checkpoint::Flags::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e)));
     crate::exit_on_input_error(crate::check_output_folder(&common.out));
     let given = |id: &&&str| {
         matches
