@@ -56,6 +56,13 @@ pub struct Common {
     pub quiet: bool,
 }
 
+impl Common {
+    /// `full`, or at most `quick` under `--quick`: the size of a reduced run.
+    pub fn reduced<T: Ord>(&self, full: T, quick: T) -> T {
+        if self.quick { full.min(quick) } else { full }
+    }
+}
+
 /// A chapter binary's study: its flags (a clap parser that flattens [`Common`], and
 /// [`checkpoint::Flags`] if its runs can be saved and resumed) and what it does with them.
 pub trait Study: clap::Parser {

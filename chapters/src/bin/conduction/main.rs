@@ -156,11 +156,7 @@ impl Args {
     /// The state the flags describe (a reduced N with --quick).
     fn base(&self) -> State {
         State {
-            n: if self.common.quick {
-                self.n.min(400)
-            } else {
-                self.n
-            },
+            n: self.common.reduced(self.n, 400),
             density: self.density,
             fr: self.fr,
             ct: self.ct,

@@ -97,11 +97,7 @@ impl Args {
     /// The state the flags describe (a reduced N with --quick), at the first Ra.
     fn base(&self) -> State {
         State {
-            n: if self.common.quick {
-                self.n.min(400)
-            } else {
-                self.n
-            },
+            n: self.common.reduced(self.n, 400),
             density: self.density,
             ra: self.ra.first().copied().unwrap_or(default_ras(self)[0]),
             fr: self.fr,

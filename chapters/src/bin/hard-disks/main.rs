@@ -16,9 +16,9 @@ use chapters::plot::{Chart, Figure, Series};
 use clap::Parser;
 use engine::stats::mean_stderr;
 use engine::{
-    Counters, Free, InputError, Observer, Particle, Simulation, SpeedHistogram, Walls, init, theory,
+    Counters, Free, InputError, Observer, Particle, Simulation, SpeedHistogram, init, theory,
 };
-use rand::SeedableRng;
+
 use serde::{Deserialize, Serialize};
 use std::time::Instant;
 

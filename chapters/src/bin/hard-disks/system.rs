@@ -111,15 +111,7 @@ pub(crate) struct Run {
 impl Run {
     /// Builds the periodic box at `density` and relaxes it.
     pub(crate) fn start(density: f64, p: Params) -> Result<Run, InputError> {
-        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(p.seed);
-        let (scene, disks) = init::square_box_gas(
-            p.n,
-            density,
-            Walls::periodic(),
-            init::Placement::Triangular,
-            1.0,
-            &mut rng,
-        )?;
+        let (scene, disks) = init::periodic_lattice_gas(p.n, density, p.seed)?;
         let mut sim: Simulation = Simulation::new(&scene, &disks, Free, p.seed)?;
         sim.run_collisions(p.relax * p.n as u64, &mut ());
         Ok(Run {

@@ -19,10 +19,10 @@ use clap::Parser;
 use engine::stats::mean_stderr;
 use engine::{
     Free, InputError, Observer, PairPotential, Particle, Scene, Simulation, Species, Steps, Vec2,
-    Walls, init,
+    init,
 };
 use indicatif::ProgressBar;
-use rand::SeedableRng;
+
 use rayon::prelude::*;
 
 use std::time::Instant;

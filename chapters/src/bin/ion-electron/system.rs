@@ -35,15 +35,7 @@ pub(crate) struct Stage {
 }
 
 pub(crate) fn build(n: usize, density: f64, seed: u64) -> Result<Simulation, InputError> {
-    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
-    let (mut scene, mut disks) = init::square_box_gas(
-        n,
-        density,
-        Walls::periodic(),
-        init::Placement::Triangular,
-        1.0,
-        &mut rng,
-    )?;
+    let (mut scene, mut disks) = init::periodic_lattice_gas(n, density, seed)?;
     for (k, d) in disks.iter_mut().enumerate() {
         d.species = k % 2;
     }
