@@ -332,7 +332,7 @@ fn main() {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use engine::Disk;
+    use engine::{Disk, Walls};
 
     /// An alternating square lattice of spacing 0.9σ: four unlike neighbours at 0.9σ along the axes,
     /// four like ones at 1.27σ along the diagonals.
