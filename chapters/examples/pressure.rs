@@ -5,7 +5,7 @@
 
 use chapters::driver::{self, Common, Driver, RunResult, Study};
 use chapters::output::Headline;
-use engine::{Free, InputError, Simulation, init, stats, theory};
+use engine::{AreaDensity, Free, InputError, Simulation, init, stats, theory};
 
 /// Z of hard disks in a periodic box against Henderson's equation of state (eqs 3–4).
 #[derive(clap::Parser)]
@@ -14,8 +14,8 @@ struct Args {
     #[arg(long, default_value_t = 400)]
     n: usize,
     /// Area density ρ_A = πNσ²/(4L²) (eq 2), 0 < ρ_A < 0.9069.
-    #[arg(long, default_value_t = 0.3)]
-    density: f64,
+    #[arg(long, default_value = "0.3")]
+    density: AreaDensity,
     /// Blocks for the error bar.
     #[arg(long, default_value_t = 20)]
     blocks: usize,
@@ -30,7 +30,7 @@ impl Study for Args {
         if !(2..=1000).contains(&self.blocks) {
             return Err(InputError::range("blocks", self.blocks, "2 … 1000"));
         }
-        init::check_density(self.density)
+        Ok(())
     }
 
     fn run(&self, driver: &Driver) -> RunResult {
@@ -54,10 +54,10 @@ impl Study for Args {
 
         // the analysis and the report: the value, its error bar, the theory beside it
         let (value, stderr) = stats::mean_stderr(&z);
-        let henderson = theory::henderson_z(self.density);
+        let henderson = theory::henderson_z(self.density.get());
         let mut summary = driver.summary();
         summary.input("n", self.n);
-        summary.input("density", self.density);
+        summary.input("density", self.density.get());
         summary.input("blocks", self.blocks);
         summary.run("collisions", sim.counters().collisions);
         let measured = (value, stderr.unwrap_or(f64::NAN));

@@ -6,7 +6,7 @@
 //!
 //! An optimisation of the engine that leaves the dynamics alone leaves this number unchanged:
 //! `10000 0.3 3000000` gives `8ab58b5158e8a589`, from any queue, storage order or build of the engine.
-use engine::{Free, Simulation, init};
+use engine::{AreaDensity, Free, Simulation, init};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -21,10 +21,12 @@ fn main() {
         arg(2, "RHO: an area density"),
         arg(3, "COLLISIONS: a number of collisions") as u64,
     );
-    let (scene, disks) = init::periodic_lattice_gas(n, rho, 1).unwrap_or_else(|e| {
-        eprintln!("error: {e}");
-        std::process::exit(2)
-    });
+    let (scene, disks) = AreaDensity::new(rho)
+        .and_then(|rho| init::periodic_lattice_gas(n, rho, 1))
+        .unwrap_or_else(|e| {
+            eprintln!("error: {e}");
+            std::process::exit(2)
+        });
     let mut sim: Simulation = Simulation::new(&scene, &disks, Free, 1).expect("a valid scene");
     let clock = std::time::Instant::now();
     sim.run_collisions(collisions, &mut ());

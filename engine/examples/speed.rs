@@ -5,7 +5,7 @@
 //! timed run also feeds an M × M observation mesh, to show what measuring costs. The book's speed
 //! chapter compares engines with it, step by step (`book/speed-pairs.sh` runs two builds at once);
 //! the `bench` binary compares the event queues.
-use engine::{Free, Mesh, Simulation, init};
+use engine::{AreaDensity, Free, Mesh, Simulation, init};
 
 /// Argument `k`, if given; one that does not parse is an error, exit code 2.
 fn arg<T: std::str::FromStr>(args: &[String], k: usize, what: &str) -> Option<T> {
@@ -22,10 +22,12 @@ fn main() {
     let n: usize = arg(&args, 1, "N: a number of disks (a positive integer)").unwrap_or(10_000);
     let rho: f64 = arg(&args, 2, "RHO: an area density (a number)").unwrap_or(0.3);
     let mesh: Option<usize> = arg(&args, 3, "M: mesh cells per side (a positive integer)");
-    let (scene, disks) = init::periodic_lattice_gas(n, rho, 1).unwrap_or_else(|e| {
-        eprintln!("error: {e}");
-        std::process::exit(2)
-    });
+    let (scene, disks) = AreaDensity::new(rho)
+        .and_then(|rho| init::periodic_lattice_gas(n, rho, 1))
+        .unwrap_or_else(|e| {
+            eprintln!("error: {e}");
+            std::process::exit(2)
+        });
     let mut sim: Simulation = Simulation::new(&scene, &disks, Free, 1).expect("valid");
     sim.run_collisions(20 * n as u64, &mut ());
     let (c0, e0) = (sim.counters(), sim.kinetic_energy());

@@ -5,6 +5,7 @@
 //! total momentum and scaled so the kinetic temperature 2K/(dN) is exactly T.
 
 use crate::error::InputError;
+use crate::params::AreaDensity;
 use crate::simulation::{Disk, Scene};
 use crate::vec2::Vec2;
 use crate::walls::Walls;
@@ -27,21 +28,8 @@ pub enum Placement {
 }
 
 /// Side L of the square box holding `n` disks of diameter `sigma` at area density `density` (eq 2).
-pub fn square_box_side(n: usize, density: f64, sigma: f64) -> f64 {
-    (std::f64::consts::PI * n as f64 * sigma * sigma / (4.0 * density)).sqrt()
-}
-
-/// Checks an area density: 0 < ρ_A < π/(2√3).
-pub fn check_density(density: f64) -> Result<(), InputError> {
-    if density > 0.0 && density < CLOSE_PACKING {
-        Ok(())
-    } else {
-        Err(InputError::range(
-            "density",
-            density,
-            format!("0 < ρ_A < {CLOSE_PACKING:.4} (close packing)"),
-        ))
-    }
+pub fn square_box_side(n: usize, density: AreaDensity, sigma: f64) -> f64 {
+    (std::f64::consts::PI * n as f64 * sigma * sigma / (4.0 * density.get())).sqrt()
 }
 
 /// Checks a temperature: T > 0 and finite.
@@ -328,21 +316,21 @@ pub fn disks_of_one_species<R: Rng>(
 /// `placement`, Maxwellian at `temperature`. Returns the scene (no timers) and the disks.
 ///
 /// ```
-/// use engine::{init, Walls};
+/// use engine::{AreaDensity, init, Walls};
 /// let mut rng = <rand_xoshiro::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(1);
-/// let (scene, disks) = init::square_box_gas(500, 0.3, Walls::periodic(), init::Placement::Triangular, 1.0, &mut rng).unwrap();
+/// let rho = AreaDensity::new(0.3).unwrap();
+/// let (scene, disks) = init::square_box_gas(500, rho, Walls::periodic(), init::Placement::Triangular, 1.0, &mut rng).unwrap();
 /// assert_eq!(disks.len(), 500);
-/// assert!((scene.lx - init::square_box_side(500, 0.3, 1.0)).abs() < 1e-12);
+/// assert!((scene.lx - init::square_box_side(500, rho, 1.0)).abs() < 1e-12);
 /// ```
 pub fn square_box_gas<R: Rng>(
     n: usize,
-    density: f64,
+    density: AreaDensity,
     walls: Walls,
     placement: Placement,
     temperature: f64,
     rng: &mut R,
 ) -> Result<(Scene, Vec<Disk>), InputError> {
-    check_density(density)?;
     check_temperature(temperature)?;
     let l = square_box_side(n, density, 1.0);
     let periodic = [walls.periodic_axis(0), walls.periodic_axis(1)];
@@ -359,7 +347,7 @@ pub fn square_box_gas<R: Rng>(
 /// `seed`.
 pub fn periodic_lattice_gas(
     n: usize,
-    density: f64,
+    density: AreaDensity,
     seed: u64,
 ) -> Result<(Scene, Vec<Disk>), InputError> {
     let mut rng = <rand_xoshiro::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(seed);

@@ -6,10 +6,10 @@
 //! minima, algorithm cells with cell-crossing events, and lazily updated particle clocks.
 //!
 //! ```
-//! use engine::{init, Free, Scene, Simulation, Walls};
+//! use engine::{init, AreaDensity, Free, Scene, Simulation, Walls};
 //! use rand::SeedableRng;
 //! let n = 100;
-//! let l = init::square_box_side(n, 0.3, 1.0);
+//! let l = init::square_box_side(n, AreaDensity::new(0.3).unwrap(), 1.0);
 //! let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
 //! let r = init::positions(n, [l, l], [true, true], 1.0, init::Placement::Triangular, &mut rng).unwrap();
 //! let disks = init::disks_of_one_species(&r, 1.0, 1.0, &mut rng);
@@ -31,6 +31,7 @@ pub mod maxwellization;
 pub mod memory;
 pub mod mesh;
 pub mod observe;
+pub mod params;
 pub mod particles;
 pub mod potential;
 pub mod prediction;
@@ -50,6 +51,7 @@ pub use fel::{Calendar, Cbt, Cbt4, EventQueue, LazyHeap, LinearScan};
 pub use flight::{Flight, Free, Gravity};
 pub use mesh::{Block, Fields, Mesh};
 pub use observe::{Contact, Observer, SpeedHistogram};
+pub use params::AreaDensity;
 pub use particles::{Particle, Species};
 pub use potential::{PairPotential, Shell, Steps};
 pub use simulation::{Counters, Disk, Outcome, Scene, Simulation, WallTally};

@@ -224,6 +224,7 @@ pub fn simulate(
 ) -> Result<Measured, String> {
     let start = std::time::Instant::now();
     let walls = scene == Scene::ThermalWalls;
+    let rho = engine::AreaDensity::new(rho).map_err(|e| e.to_string())?;
     let l = engine::init::square_box_side(n, rho, 1.0);
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
     let placed = engine::init::positions(

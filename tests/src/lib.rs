@@ -1,7 +1,7 @@
 //! Shared set-ups for the cross-crate tests: the same initial state handed to the engine and to the
 //! reference solutions.
 
-use engine::{Disk, Flight, Free, Scene, Simulation, Wall, Walls, init};
+use engine::{AreaDensity, Disk, Flight, Free, Scene, Simulation, Wall, Walls, init};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use solutions::problem_1_4::HardDisks;
@@ -30,8 +30,15 @@ pub fn square_box_disks(
     } else {
         init::Placement::Triangular
     };
-    let (scene, disks) =
-        init::square_box_gas(n, rho, walls, placement, 1.0, &mut rng(seed)).expect("placeable");
+    let (scene, disks) = init::square_box_gas(
+        n,
+        AreaDensity::new(rho).expect("ρ_A"),
+        walls,
+        placement,
+        1.0,
+        &mut rng(seed),
+    )
+    .expect("placeable");
     (scene.lx, disks)
 }
 

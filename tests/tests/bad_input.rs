@@ -1,7 +1,9 @@
 //! Every error path returns its error, naming the parameter (no panics on user input).
 
 use cross_tests::square_box_disks;
-use engine::{Disk, Free, Gravity, InputError, Scene, Simulation, Vec2, Wall, Walls, init};
+use engine::{
+    AreaDensity, Disk, Free, Gravity, InputError, Scene, Simulation, Vec2, Wall, Walls, init,
+};
 
 fn message(e: InputError) -> String {
     e.to_string()
@@ -9,16 +11,16 @@ fn message(e: InputError) -> String {
 
 #[test]
 fn density_above_close_packing_is_refused() {
-    let e = init::check_density(0.95).unwrap_err();
+    let e = AreaDensity::new(0.95).unwrap_err();
     assert!(message(e).contains("density"));
-    assert!(init::check_density(0.0).is_err());
-    assert!(init::check_density(f64::NAN).is_err());
+    assert!(AreaDensity::new(0.0).is_err());
+    assert!(AreaDensity::new(f64::NAN).is_err());
 }
 
 #[test]
 fn density_the_lattice_cannot_hold_in_this_box_is_refused() {
     // 0.90 is below close packing but a square box of 100 disks cannot hold it
-    let l = init::square_box_side(100, 0.90, 1.0);
+    let l = init::square_box_side(100, AreaDensity::new(0.90).unwrap(), 1.0);
     let e = init::positions(
         100,
         [l, l],
@@ -28,7 +30,7 @@ fn density_the_lattice_cannot_hold_in_this_box_is_refused() {
         &mut cross_tests::rng(1),
     );
     assert!(message(e.unwrap_err()).contains("density"));
-    let l = init::square_box_side(100, 0.6, 1.0);
+    let l = init::square_box_side(100, AreaDensity::new(0.6).unwrap(), 1.0);
     let e = init::positions(
         100,
         [l, l],

@@ -2,7 +2,7 @@
 //! force over periodic images), and the velocities have zero momentum and kinetic temperature exactly T.
 
 use cross_tests::rng;
-use engine::{Vec2, init};
+use engine::{AreaDensity, Vec2, init};
 
 fn closest_pair(r: &[Vec2], l: [f64; 2], periodic: [bool; 2]) -> f64 {
     let mut best = f64::INFINITY;
@@ -34,7 +34,7 @@ fn every_placement_fits_n_disks_without_overlap_inside_the_box() {
     ];
     for (placement, rho, periodic) in cases {
         let n = 300;
-        let l = init::square_box_side(n, rho, 1.0);
+        let l = init::square_box_side(n, AreaDensity::new(rho).unwrap(), 1.0);
         let r = init::positions(n, [l, l], periodic, 1.0, placement, &mut rng(8)).unwrap();
         assert_eq!(r.len(), n);
         let closest = closest_pair(&r, [l, l], periodic);
@@ -63,7 +63,7 @@ fn every_placement_fits_n_disks_without_overlap_inside_the_box() {
 fn square_lattice_cannot_exceed_its_own_close_packing() {
     // a square lattice packs at most π/4 ≈ 0.785
     let n = 400;
-    let l = init::square_box_side(n, 0.80, 1.0);
+    let l = init::square_box_side(n, AreaDensity::new(0.80).unwrap(), 1.0);
     let e = init::positions(
         n,
         [l, l],

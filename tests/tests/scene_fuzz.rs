@@ -3,7 +3,9 @@
 //! `engine::init`, then `Simulation::new`, then events.
 
 use cross_tests::rng;
-use engine::{Free, Gravity, PairPotential, Scene, Simulation, Species, Steps, Wall, Walls, init};
+use engine::{
+    AreaDensity, Free, Gravity, PairPotential, Scene, Simulation, Species, Steps, Wall, Walls, init,
+};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 static RAN: AtomicUsize = AtomicUsize::new(0);
@@ -93,8 +95,14 @@ fn try_run(p: &Params) -> Result<f64, engine::InputError> {
     } else {
         init::Placement::Triangular
     };
-    let (mut scene, disks): (Scene, _) =
-        init::square_box_gas(p.n, p.density, walls, placement, p.temperature, &mut rng(1))?;
+    let (mut scene, disks): (Scene, _) = init::square_box_gas(
+        p.n,
+        AreaDensity::new(p.density)?,
+        walls,
+        placement,
+        p.temperature,
+        &mut rng(1),
+    )?;
     for (k, w) in p.walls.iter().enumerate() {
         if *w == Wall::ProfiledNonSlip {
             scene.profiles[k] = p.profile.clone();

@@ -3,7 +3,9 @@
 //! engine follows the straightforward program event for event.
 
 use cross_tests::rng;
-use engine::{Disk, Free, PairPotential, Scene, Simulation, Species, Steps, Vec2, Walls, init};
+use engine::{
+    AreaDensity, Disk, Free, PairPotential, Scene, Simulation, Species, Steps, Vec2, Walls, init,
+};
 use solutions::problem_2_5::{Pair, Wells};
 
 /// `n` disks at area density `rho` in a periodic box (triangular lattice, T = `t`), with the scene's
@@ -17,7 +19,7 @@ fn gas(
 ) -> (Scene, Vec<Disk>) {
     let (mut scene, mut disks) = init::square_box_gas(
         n,
-        rho,
+        AreaDensity::new(rho).unwrap(),
         Walls::periodic(),
         init::Placement::Triangular,
         t,

@@ -215,7 +215,11 @@ impl Observer for Contacts {
 /// Z from an engine run, against the exact virial sum and Henderson.
 pub fn virial_pressure(f: fn(&[(Vec2, Vec2)], f64, f64) -> f64) -> Verdict {
     let (n, rho) = (400, 0.3);
-    let l = init::square_box_side(n, rho, 1.0);
+    let l = init::square_box_side(
+        n,
+        engine::AreaDensity::new(rho).expect("below close packing"),
+        1.0,
+    );
     let mut seeder = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(3);
     let r = init::positions(
         n,

@@ -21,7 +21,8 @@ use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use clap::Parser;
-use engine::{Calendar, Cbt, Cbt4, InputError, LazyHeap, LinearScan, init};
+use engine::AreaDensity;
+use engine::{Calendar, Cbt, Cbt4, InputError, LazyHeap, LinearScan};
 use measure::{Point, measure, measure_solution};
 use serde_json::Value;
 
@@ -38,7 +39,7 @@ struct Args {
     n_max: usize,
     /// Area densities (comma separated).
     #[arg(long, default_value = "0.05,0.3,0.6", value_delimiter = ',')]
-    densities: Vec<f64>,
+    densities: Vec<AreaDensity>,
     /// Measured collisions per run: this many per disk, and at least 500 000.
     #[arg(long, default_value_t = 10)]
     collisions_per_disk: u64,
@@ -66,10 +67,6 @@ const QUEUES: [(&str, &str); 6] = [
 fn check(args: &Args) -> Result<(), InputError> {
     if !(100..=10_000_000).contains(&args.n_max) {
         return Err(InputError::range("n-max", args.n_max, "100 … 10000000"));
-    }
-    for &d in &args.densities {
-        init::check_density(d)
-            .map_err(|_| InputError::range("densities", d, "each 0 < ρ_A < 0.9069"))?;
     }
     if args.densities.is_empty() {
         return Err(InputError::range("densities", "none", "at least one"));
@@ -211,7 +208,7 @@ impl Study for Args {
                             label,
                             points
                                 .iter()
-                                .filter(|p| p.queue == q && p.density == d)
+                                .filter(|p| p.queue == q && p.density == d.get())
                                 .map(|p| ((p.n as f64).log10(), p.rate / 1e6))
                                 .collect(),
                             None,
@@ -246,7 +243,10 @@ impl Study for Args {
 
         let mut summary = Summary::default();
         summary.input("n_max", n_max);
-        summary.input("densities", args.densities.clone());
+        summary.input(
+            "densities",
+            args.densities.iter().map(|d| d.get()).collect::<Vec<f64>>(),
+        );
         summary.input("collisions_per_disk", args.collisions_per_disk);
         summary.input("seed", args.common.seed);
         summary.input("quick", args.common.quick);

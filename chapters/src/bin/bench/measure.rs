@@ -1,5 +1,6 @@
 //! One timed run of the engine on an equilibrium scene, and of the O(N²) program of Problem 1.4.
 
+use engine::AreaDensity;
 use engine::{EventQueue, Free, InputError, Simulation, init};
 use serde_json::{Value, json};
 use std::time::Instant;
@@ -22,7 +23,7 @@ pub struct Point {
 pub fn measure<Q: EventQueue>(
     queue: &'static str,
     n: usize,
-    density: f64,
+    density: AreaDensity,
     collisions: u64,
     seed: u64,
 ) -> Result<Point, InputError> {
@@ -33,7 +34,7 @@ pub fn measure<Q: EventQueue>(
 pub fn measure_tuned<Q: EventQueue>(
     queue: &'static str,
     n: usize,
-    density: f64,
+    density: AreaDensity,
     collisions: u64,
     seed: u64,
     tune: impl Fn(&mut engine::Scene),
@@ -51,7 +52,7 @@ pub fn measure_tuned<Q: EventQueue>(
     Ok(Point {
         queue,
         n,
-        density,
+        density: density.get(),
         overflows: c.overflows as f64 / c.collisions as f64,
         rate: c.collisions as f64 / seconds,
         bytes: sim.bytes_per_particle(),
@@ -84,7 +85,7 @@ impl Point {
 /// timed from the lattice (it is too slow to relax first).
 pub fn measure_solution(
     n: usize,
-    density: f64,
+    density: AreaDensity,
     collisions: u64,
     seed: u64,
 ) -> Result<Point, InputError> {
@@ -99,7 +100,7 @@ pub fn measure_solution(
     Ok(Point {
         queue: "o(n2)",
         n,
-        density,
+        density: density.get(),
         rate: collisions as f64 / clock.elapsed().as_secs_f64(),
         bytes: 32.0,
         stale: 0.0,

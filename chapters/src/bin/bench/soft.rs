@@ -5,6 +5,7 @@ use crate::Args;
 use chapters::exit_on_input_error;
 use chapters::output::{Summary, table_json, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
+use engine::AreaDensity;
 use engine::{Free, Simulation, init};
 use std::time::Instant;
 
@@ -35,7 +36,7 @@ struct SoftRun {
 
 fn soft_run(
     n: usize,
-    density: f64,
+    density: AreaDensity,
     steepness: i32,
     dt: f64,
     times: (f64, f64),
@@ -66,7 +67,7 @@ fn soft_run(
     let seconds = clock.elapsed().as_secs_f64();
     // pA = N k_B T + W/2 in 2D, with N k_B T = K
     SoftRun {
-        density,
+        density: density.get(),
         steepness,
         dt,
         z: 1.0 + 0.5 * w / k,
@@ -168,7 +169,15 @@ pub fn soft(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
             ]);
         }
         table.push(vec![
-            density, 0.0, 0.0, z_ref, z_ref, z_err, 0.0, edmd_cost, 1.0,
+            density.get(),
+            0.0,
+            0.0,
+            z_ref,
+            z_ref,
+            z_err,
+            0.0,
+            edmd_cost,
+            1.0,
         ]);
     }
     write_csv(&args.common.out, "soft.csv", &HEADER, &table)?;
@@ -177,7 +186,10 @@ pub fn soft(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let mut summary = Summary::default();
     summary.input("soft", true);
     summary.input("n", n);
-    summary.input("densities", args.densities.clone());
+    summary.input(
+        "densities",
+        args.densities.iter().map(|d| d.get()).collect::<Vec<f64>>(),
+    );
     summary.input("seed", args.common.seed);
     summary.input("quick", args.common.quick);
     summary.run("wall_seconds", clock.elapsed().as_secs_f64());

@@ -97,7 +97,7 @@ pub fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         let mut series: Vec<Series> = args
             .densities
             .iter()
-            .map(|&d| Series::data(format!("ρ_A = {d}"), points(kind, Some(d)), None))
+            .map(|&d| Series::data(format!("ρ_A = {d}"), points(kind, Some(d.get())), None))
             .collect();
         if kind == 1.0 {
             series.push(Series::data("default grid", points(2.0, None), None));
@@ -124,7 +124,10 @@ pub fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
     let mut summary = Summary::default();
     summary.input("sweep", true);
     summary.input("n", n);
-    summary.input("densities", args.densities.clone());
+    summary.input(
+        "densities",
+        args.densities.iter().map(|d| d.get()).collect::<Vec<f64>>(),
+    );
     summary.input("collisions", collisions);
     summary.input("seed", args.common.seed);
     summary.input("quick", args.common.quick);

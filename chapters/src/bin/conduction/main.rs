@@ -24,6 +24,7 @@ use chapters::output::{Headline, Summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use chapters::stationary::{collisions_in, measure_block, over, thermal_relaxation_time};
 use clap::{Parser, ValueEnum};
+use engine::AreaDensity;
 use engine::hydrostatics::{Column, Profiles};
 use engine::mesh::{Block, Mesh};
 use engine::stats::{line_fit, mean_stderr};
@@ -67,8 +68,8 @@ struct Args {
     #[arg(long, default_value_t = 1521)]
     n: usize,
     /// Mean area density ρ̄_A = πNσ²/(4 L_X L_Z).
-    #[arg(long, default_value_t = 0.2)]
-    density: f64,
+    #[arg(long, default_value = "0.2")]
+    density: AreaDensity,
     /// Froude number Fr = m g L_Z/(k_B ΔT) (eq 94); 0 turns gravity off.
     #[arg(long, default_value_t = 1.56)]
     fr: f64,

@@ -179,7 +179,7 @@ pub(crate) fn write_state(o: &Outcome, plan: Plan, args: &Args, driver: &Driver)
     run_facts(&mut summary, &[o]);
     summary.run("tau", o.state.tau());
     summary.run("collisions_per_tau", o.state.collisions_in(o.state.tau()));
-    let notes_t_diff = 8.0 * o.state.density * o.state.n as f64;
+    let notes_t_diff = 8.0 * o.state.density.get() * o.state.n as f64;
     summary.run("notes_t_diff_collisions_per_disk", notes_t_diff);
     let s = &mut summary;
     s.result(
@@ -329,7 +329,7 @@ pub(crate) fn write_state(o: &Outcome, plan: Plan, args: &Args, driver: &Driver)
 
 pub(crate) fn inputs(s: &mut Summary, args: &Args, state: &State, plan: Plan) {
     s.input("n", state.n);
-    s.input("density", state.density);
+    s.input("density", state.density.get());
     s.input("fr", state.fr);
     s.input(
         "fr_star_requested",

@@ -107,7 +107,7 @@ pub(crate) fn sweep_states(
             let s = match sweep {
                 Sweep::Ct => State { ct: x, ..base },
                 Sweep::Density => State {
-                    density: x,
+                    density: AreaDensity::new(x)?,
                     fr: theory::henderson_z(x),
                     ..base
                 },

@@ -38,7 +38,7 @@ pub(crate) fn sweep_row(o: &Outcome) -> Vec<f64> {
     );
     vec![
         o.state.n as f64,
-        o.state.density,
+        o.state.density.get(),
         o.state.fr,
         o.state.ct,
         cts.0,

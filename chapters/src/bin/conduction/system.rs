@@ -16,7 +16,7 @@ pub(crate) enum Floors {
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub(crate) struct State {
     pub(crate) n: usize,
-    pub(crate) density: f64,
+    pub(crate) density: AreaDensity,
     pub(crate) fr: f64,
     pub(crate) ct: f64,
     #[serde(default)]
@@ -59,17 +59,17 @@ impl State {
     /// The slowest thermal mode's relaxation time τ = L²/(π²κ), κ at the mean density and the mean
     /// of the wall temperatures.
     pub(crate) fn tau(&self) -> f64 {
-        thermal_relaxation_time(self.side(), self.density, self.mean_t())
+        thermal_relaxation_time(self.side(), self.density.get(), self.mean_t())
     }
     /// Collisions in a time `t` at the mean state.
     pub(crate) fn collisions_in(&self, t: f64) -> u64 {
-        collisions_in(self.n, self.density, self.mean_t(), t)
+        collisions_in(self.n, self.density.get(), self.mean_t(), t)
     }
     pub(crate) fn check(&self) -> Result<(), InputError> {
         if !(2..=1_000_000).contains(&self.n) {
             return Err(InputError::range("n", self.n, "2 … 1000000"));
         }
-        if !(self.density > 0.0 && self.density <= 0.6) {
+        if self.density.get() > 0.6 {
             return Err(InputError::range(
                 "density",
                 self.density,

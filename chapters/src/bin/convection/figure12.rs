@@ -180,10 +180,10 @@ pub(crate) fn figure12(runs: &[Run], args: &Args) -> Result<(), Box<dyn std::err
 
 pub(crate) fn inputs(s: &mut Summary, args: &Args, state: &State) {
     s.input("n", state.n);
-    s.input("density", state.density);
+    s.input("density", state.density.get());
     s.input("fr", state.fr);
     s.input("sides", format!("{:?}", state.sides).to_lowercase());
-    s.input("j", j_factor(state.density));
+    s.input("j", j_factor(state.density.get()));
     s.input("cycle", args.cycle);
     s.input("seed", args.common.seed);
     s.input("quick", args.common.quick);

@@ -21,6 +21,7 @@ use chapters::output::{Headline, Summary, read_summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use chapters::stationary::{measure_block, thermal_relaxation_time};
 use clap::Parser;
+use engine::AreaDensity;
 use engine::mesh::{Block, Mesh};
 use engine::stats::{line_fit, mean_stderr};
 use engine::{Gravity, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
@@ -49,8 +50,8 @@ struct Args {
     #[arg(long, default_value_t = 1600)]
     n: usize,
     /// Mean area density ρ_A = πNσ²/(4L²).
-    #[arg(long, default_value_t = 0.25)]
-    density: f64,
+    #[arg(long, default_value = "0.25")]
+    density: AreaDensity,
     /// Rayleigh numbers of the runs (eq 95), comma separated [default: 1700 and 1250, a convective
     /// and a marginal case for Fig. 12].
     #[arg(long, value_delimiter = ',')]
@@ -162,8 +163,8 @@ impl Study for Args {
                         b.n,
                         b.density,
                         b.fr,
-                        j_factor(b.density),
-                        thermal_relaxation_time(b.side(), b.density, 1.0 - 0.5 * b.delta_t())
+                        j_factor(b.density.get()),
+                        thermal_relaxation_time(b.side(), b.density.get(), 1.0 - 0.5 * b.delta_t())
                     );
                 }
                 (context, runs)

@@ -35,7 +35,7 @@ pub(crate) const SIDE_PROFILE_SAMPLES: usize = 64;
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub(crate) struct State {
     pub(crate) n: usize,
-    pub(crate) density: f64,
+    pub(crate) density: AreaDensity,
     pub(crate) ra: f64,
     pub(crate) fr: f64,
     #[serde(default)]
@@ -48,7 +48,7 @@ impl State {
     }
     /// ΔT from Ra (eq 95 with T = T_b − ΔT/2): x = ΔT/T = √(Ra/(N Fr J)), ΔT = x T_b/(1 + x/2).
     pub(crate) fn delta_t(&self) -> f64 {
-        let x = (self.ra / (self.n as f64 * self.fr * j_factor(self.density))).sqrt();
+        let x = (self.ra / (self.n as f64 * self.fr * j_factor(self.density.get()))).sqrt();
         T_BOTTOM * x / (1.0 + 0.5 * x)
     }
     pub(crate) fn g(&self) -> f64 {
@@ -58,7 +58,7 @@ impl State {
         if !(16..=200_000).contains(&self.n) {
             return Err(InputError::range("n", self.n, "16 … 200000"));
         }
-        if !(self.density > 0.0 && self.density <= 0.5) {
+        if self.density.get() > 0.5 {
             return Err(InputError::range("density", self.density, "0 < ρ_A ≤ 0.5"));
         }
         if !(self.fr > 0.0 && self.fr <= 10.0) {
@@ -71,7 +71,7 @@ impl State {
         if dt >= 0.95 * T_BOTTOM {
             let max = self.n as f64
                 * self.fr
-                * j_factor(self.density)
+                * j_factor(self.density.get())
                 * (0.95f64 / (1.0 - 0.475)).powi(2);
             return Err(InputError::range(
                 "ra",

@@ -23,6 +23,7 @@ use chapters::stationary::{
     MeshRun, Stage, check_schedule, collisions_in, over, thermal_relaxation_time,
 };
 use clap::Parser;
+use engine::AreaDensity;
 use engine::Fields;
 use engine::grad_couette::{self as grad, TemperatureProfile};
 use engine::mesh::Block;
@@ -51,8 +52,8 @@ struct Args {
     #[arg(long, value_delimiter = ',', default_value = "7680")]
     n: Vec<usize>,
     /// Area density ρ_A.
-    #[arg(long, default_value_t = 0.01)]
-    density: f64,
+    #[arg(long, default_value = "0.01")]
+    density: AreaDensity,
     /// Speed of the walls, ±v₀ (in units of √(k_BT₀/m)).
     #[arg(long, default_value_t = 1.4)]
     v0: f64,
@@ -157,7 +158,7 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
         "all_n",
         progress.channels.iter().map(|c| c.n).collect::<Vec<_>>(),
     );
-    summary.input("density", c.density);
+    summary.input("density", c.density.get());
     summary.input("v0", c.v0);
     summary.input("t0", T0);
     summary.input("sweep", progress.sweep);

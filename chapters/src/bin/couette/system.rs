@@ -9,7 +9,7 @@ pub(crate) const T0: f64 = 1.0;
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub(crate) struct Channel {
     pub(crate) n: usize,
-    pub(crate) density: f64,
+    pub(crate) density: AreaDensity,
     pub(crate) v0: f64,
     pub(crate) mesh: usize,
 }
@@ -17,14 +17,14 @@ pub(crate) struct Channel {
 impl Channel {
     pub(crate) fn new(
         n: usize,
-        density: f64,
+        density: AreaDensity,
         v0: f64,
         mesh: Option<usize>,
     ) -> Result<Self, InputError> {
         if !(16..=1_000_000).contains(&n) {
             return Err(InputError::range("n", n, "16 … 1000000"));
         }
-        if !(density > 0.0 && density <= 0.1) {
+        if density.get() > 0.1 {
             return Err(InputError::range(
                 "density",
                 density,
@@ -53,17 +53,21 @@ impl Channel {
         init::square_box_side(self.n, self.density, 1.0)
     }
     pub(crate) fn mean_free_path(&self) -> f64 {
-        theory::mean_free_path(self.density, theory::chi_henderson(self.density), 1.0)
+        theory::mean_free_path(
+            self.density.get(),
+            theory::chi_henderson(self.density.get()),
+            1.0,
+        )
     }
     /// ε = (v₀/2)√(m/(ρ_A T₀ N)) (eq 108): the strain of a uniform shear without slip.
     pub(crate) fn epsilon(&self) -> f64 {
-        0.5 * self.v0 / (self.density * T0 * self.n as f64).sqrt()
+        0.5 * self.v0 / (self.density.get() * T0 * self.n as f64).sqrt()
     }
     pub(crate) fn tau(&self) -> f64 {
-        thermal_relaxation_time(self.side(), self.density, T0)
+        thermal_relaxation_time(self.side(), self.density.get(), T0)
     }
     pub(crate) fn collisions_in(&self, time: f64) -> u64 {
-        collisions_in(self.n, self.density, T0, time)
+        collisions_in(self.n, self.density.get(), T0, time)
     }
     pub(crate) fn scene(&self) -> Scene {
         let wall = |velocity| Wall::MovingThermal {
@@ -173,7 +177,7 @@ pub(crate) fn plan_for(channel: &Channel, args: &Args) -> Plan {
 
 /// The notes' γ* for N = 7680, v₀ = 1.4 (§7): 0.0669 ± 0.0004.
 pub(crate) fn notes_gamma(c: &Channel) -> Option<f64> {
-    (c.n == 7680 && (c.v0 - 1.4).abs() < 1e-12 && (c.density - 0.01).abs() < 1e-12)
+    (c.n == 7680 && (c.v0 - 1.4).abs() < 1e-12 && (c.density.get() - 0.01).abs() < 1e-12)
         .then_some(0.0669)
 }
 

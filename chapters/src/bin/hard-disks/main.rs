@@ -16,7 +16,8 @@ use chapters::plot::{Chart, Figure, Series};
 use clap::Parser;
 use engine::stats::mean_stderr;
 use engine::{
-    Counters, Free, InputError, Observer, Particle, Simulation, SpeedHistogram, init, theory,
+    AreaDensity, Counters, Free, InputError, Observer, Particle, Simulation, SpeedHistogram, init,
+    theory,
 };
 
 use serde::{Deserialize, Serialize};
@@ -37,8 +38,8 @@ struct Args {
     #[arg(long, default_value_t = 24_000)]
     n: usize,
     /// Area density ρ_A = πNσ²/(4L²) (eq 2), 0 < ρ_A < 0.9069.
-    #[arg(long, default_value_t = 0.16)]
-    density: f64,
+    #[arg(long, default_value = "0.16")]
+    density: AreaDensity,
     /// Collisions in the measured run (per density with --sweep) [default: 60 000 000, or 4 000 000
     /// per density with --sweep].
     #[arg(long)]
@@ -71,8 +72,7 @@ impl Study for Args {
                     .into(),
             ));
         }
-        Params::from(self)?;
-        init::check_density(self.density)
+        Params::from(self).map(|_| ())
     }
     fn run(&self, driver: &Driver) -> RunResult {
         let p = Params::from(self)?;

@@ -278,7 +278,7 @@ pub(crate) fn sweep(args: &Args, driver: &Driver, p: Params) -> RunResult {
     let states = driver.sweep(&densities, "densities", |&d| run_state(d, p));
     let states: Vec<State> = states.into_iter().collect::<Result<_, _>>()?;
     let mut summary = driver.summary();
-    inputs(&mut summary, args, args.density, p);
+    inputs(&mut summary, args, args.density.get(), p);
     summary.input("densities", densities.clone());
     run_facts(&mut summary, &states);
     let mut rows = Vec::new();
@@ -370,7 +370,7 @@ pub(crate) fn sweep(args: &Args, driver: &Driver, p: Params) -> RunResult {
     // The headline keys describe the state at --density if the sweep has it, else the sweep's first.
     let pick = states
         .iter()
-        .find(|s| (s.density - args.density).abs() < 1e-9)
+        .find(|s| (s.density - args.density.get()).abs() < 1e-9)
         .unwrap_or(&states[0]);
     equilibrium_results(&mut summary, pick);
     summary.input("headline_density", pick.density);

@@ -110,13 +110,13 @@ pub(crate) struct Run {
 
 impl Run {
     /// Builds the periodic box at `density` and relaxes it.
-    pub(crate) fn start(density: f64, p: Params) -> Result<Run, InputError> {
+    pub(crate) fn start(density: AreaDensity, p: Params) -> Result<Run, InputError> {
         let (scene, disks) = init::periodic_lattice_gas(p.n, density, p.seed)?;
         let mut sim: Simulation = Simulation::new(&scene, &disks, Free, p.seed)?;
         sim.run_collisions(p.relax * p.n as u64, &mut ());
         Ok(Run {
             n: p.n,
-            density,
+            density: density.get(),
             seed: p.seed,
             relax: p.relax,
             per_block: p.collisions / p.blocks as u64,
@@ -204,7 +204,7 @@ impl checkpoint::Resumable for Run {
 
 /// Builds, relaxes and measures one state in `p.blocks` blocks.
 pub(crate) fn run_state(density: f64, p: Params) -> Result<State, InputError> {
-    let mut run = Run::start(density, p)?;
+    let mut run = Run::start(AreaDensity::new(density)?, p)?;
     while checkpoint::Resumable::advance(&mut run) {}
     Ok(run.finish())
 }

@@ -16,6 +16,7 @@ use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use clap::Parser;
+use engine::AreaDensity;
 use engine::stats::mean_stderr;
 use engine::{
     Free, InputError, Observer, PairPotential, Particle, Scene, Simulation, Species, Steps, Vec2,
@@ -40,8 +41,8 @@ struct Args {
     #[arg(long, default_value_t = 1024)]
     n: usize,
     /// Area density ρ_A = πNσ²/(4A).
-    #[arg(long, default_value_t = 0.3)]
-    density: f64,
+    #[arg(long, default_value = "0.3")]
+    density: AreaDensity,
     /// Temperatures k_BT/ε of the stages, in the order they run (comma separated): the default cools
     /// a hot gas; a list that heats again after cooling traces a hysteresis loop.
     #[arg(
@@ -70,7 +71,6 @@ fn check(args: &Args) -> Result<(), InputError> {
     if !(4..=100_000).contains(&args.n) || !args.n.is_multiple_of(2) {
         return Err(InputError::range("n", args.n, "an even number 4 … 100000"));
     }
-    init::check_density(args.density)?;
     if args.temperatures.is_empty() {
         return Err(InputError::range("temperatures", "none", "at least one"));
     }
@@ -101,11 +101,11 @@ impl Study for Args {
         } else {
             (args.n, (args.relax, args.collisions))
         };
-        exit_on_input_error(build(n, args.density, args.common.seed).map(|_| ()));
+        exit_on_input_error(build(n, args.density.get(), args.common.seed).map(|_| ()));
         let densities: Vec<f64> = if args.map {
-            vec![0.1, 0.2, args.density, 0.4, 0.5]
+            vec![0.1, 0.2, args.density.get(), 0.4, 0.5]
         } else {
-            vec![args.density]
+            vec![args.density.get()]
         };
         let clock = Instant::now();
         let stages = (densities.len() * args.temperatures.len()) as u64;
@@ -118,7 +118,7 @@ impl Study for Args {
         let wall = clock.elapsed().as_secs_f64();
         let main_run = runs
             .iter()
-            .find(|r| r[0].density == args.density)
+            .find(|r| r[0].density == args.density.get())
             .expect("the main density");
         let last = main_run.last().expect("at least one stage");
 
@@ -274,7 +274,7 @@ impl Study for Args {
         let total: u64 = runs.iter().flatten().map(|s| s.collisions).sum();
         let mut summary = Summary::default();
         summary.input("n", n);
-        summary.input("density", args.density);
+        summary.input("density", args.density.get());
         summary.input("temperatures", args.temperatures.clone());
         summary.input("relax_collisions_per_particle", plan.0);
         summary.input("collisions_per_particle", plan.1);

@@ -35,7 +35,7 @@ pub(crate) struct Stage {
 }
 
 pub(crate) fn build(n: usize, density: f64, seed: u64) -> Result<Simulation, InputError> {
-    let (mut scene, mut disks) = init::periodic_lattice_gas(n, density, seed)?;
+    let (mut scene, mut disks) = init::periodic_lattice_gas(n, AreaDensity::new(density)?, seed)?;
     for (k, d) in disks.iter_mut().enumerate() {
         d.species = k % 2;
     }

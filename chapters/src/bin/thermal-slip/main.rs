@@ -25,7 +25,9 @@ use chapters::stationary::{
 };
 use clap::Parser;
 use engine::mesh::Block;
-use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
+use engine::{
+    AreaDensity, Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory,
+};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -48,7 +50,7 @@ struct Args {
     n: usize,
     /// Area density ρ_A = πNσ²/(4L²) [default: π/4 × 0.05, Table 5's n = N/L² = 0.05].
     #[arg(long)]
-    density: Option<f64>,
+    density: Option<AreaDensity>,
     /// Temperature of the ceiling, in units of the floor's (0 < T_t/T_b < 1).
     #[arg(long, default_value_t = 0.1)]
     t_top: f64,
@@ -136,7 +138,7 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
     let mut summary = driver.summary();
     let first = &outcomes[0].0.system;
     summary.input("n", first.n);
-    summary.input("density", first.density);
+    summary.input("density", first.density.get());
     summary.input("number_density", first.number_density());
     summary.input("t_bottom", T_BOTTOM);
     summary.input("t_top", args.t_top);

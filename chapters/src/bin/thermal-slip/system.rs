@@ -18,7 +18,7 @@ pub(crate) enum SideWalls {
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub(crate) struct System {
     pub(crate) n: usize,
-    pub(crate) density: f64,
+    pub(crate) density: AreaDensity,
     pub(crate) t_top: f64,
     pub(crate) mesh: usize,
     #[serde(default)]
@@ -28,7 +28,7 @@ pub(crate) struct System {
 impl System {
     pub(crate) fn new(
         n: usize,
-        density: f64,
+        density: AreaDensity,
         t_top: f64,
         mesh: Option<usize>,
         sides: SideWalls,
@@ -36,7 +36,7 @@ impl System {
         if !(16..=1_000_000).contains(&n) {
             return Err(InputError::range("n", n, "16 … 1000000"));
         }
-        if !(density > 0.0 && density <= 0.1) {
+        if density.get() > 0.1 {
             return Err(InputError::range(
                 "density",
                 density,
@@ -61,22 +61,26 @@ impl System {
         Ok(s)
     }
     pub(crate) fn number_density(&self) -> f64 {
-        4.0 * self.density / PI
+        4.0 * self.density.get() / PI
     }
     pub(crate) fn side(&self) -> f64 {
         init::square_box_side(self.n, self.density, 1.0)
     }
     pub(crate) fn mean_free_path(&self) -> f64 {
-        theory::mean_free_path(self.density, theory::chi_henderson(self.density), 1.0)
+        theory::mean_free_path(
+            self.density.get(),
+            theory::chi_henderson(self.density.get()),
+            1.0,
+        )
     }
     pub(crate) fn mean_t(&self) -> f64 {
         0.5 * (T_BOTTOM + self.t_top)
     }
     pub(crate) fn tau(&self) -> f64 {
-        thermal_relaxation_time(self.side(), self.density, self.mean_t())
+        thermal_relaxation_time(self.side(), self.density.get(), self.mean_t())
     }
     pub(crate) fn collisions_in(&self, time: f64) -> u64 {
-        collisions_in(self.n, self.density, self.mean_t(), time)
+        collisions_in(self.n, self.density.get(), self.mean_t(), time)
     }
     /// Walls of a stage: thermal non-slip floor and ceiling; periodic sides ((A)) or sides at the
     /// profile `sides` ((B)).
@@ -214,7 +218,10 @@ pub(crate) fn plan_for(system: &System, args: &Args) -> Plan {
 }
 
 pub(crate) fn new_progress(args: &Args) -> Result<Progress, InputError> {
-    let density = args.density.unwrap_or(PI / 4.0 * 0.05);
+    let density = match args.density {
+        Some(rho) => rho,
+        None => AreaDensity::new(PI / 4.0 * 0.05)?,
+    };
     let mut systems = vec![System::new(
         args.n, density, args.t_top, args.mesh, args.sides,
     )?];
@@ -222,7 +229,7 @@ pub(crate) fn new_progress(args: &Args) -> Result<Progress, InputError> {
         let big = if args.common.quick { 900 } else { 8100 };
         systems.push(System::new(
             big,
-            PI / 4.0 * 0.01,
+            AreaDensity::new(PI / 4.0 * 0.01)?,
             args.t_top,
             args.mesh,
             args.sides,
