@@ -5,20 +5,6 @@ mod common;
 use common::*;
 use std::path::PathBuf;
 
-const BINARIES: [&str; 11] = [
-    env!("CARGO_BIN_EXE_two-balls"),
-    env!("CARGO_BIN_EXE_hard-rods"),
-    env!("CARGO_BIN_EXE_bouncer"),
-    env!("CARGO_BIN_EXE_hard-disks"),
-    env!("CARGO_BIN_EXE_maxwellization"),
-    env!("CARGO_BIN_EXE_ion-electron"),
-    env!("CARGO_BIN_EXE_thermal-slip"),
-    env!("CARGO_BIN_EXE_conduction"),
-    env!("CARGO_BIN_EXE_convection"),
-    env!("CARGO_BIN_EXE_couette"),
-    env!("CARGO_BIN_EXE_bench"),
-];
-
 /// The example binary, which `cargo test` builds beside the test executables.
 fn pressure() -> String {
     let deps = std::env::current_exe().unwrap();
@@ -50,8 +36,8 @@ fn the_template_study_measures_z_and_refuses_a_density_past_close_packing() {
     let s = quick(&bin, &[], dir.path());
     let (z, e) = value(&s, "Z");
     let henderson = s["results"]["Z"]["reference"].as_f64().unwrap();
-    // Henderson's eq 4 is within 0.3 % of the hard-disk Z at ρ_A = 0.3; the error bar of 20
-    // blocks of 5 collisions per disk is about 0.3 %
+    // the quick run (20 blocks of 5 collisions per disk) gives Z = 2.0529 ± 0.0062 against
+    // Henderson's 2.0638: 1.8 error bars; 0.3 % of Z is allowed besides for the theory's own error
     assert!(e > 0.0 && e < 0.02, "error bar {e}");
     assert!(
         (z - henderson).abs() < 4.0 * e + 0.003 * henderson,

@@ -3,22 +3,8 @@
 //! different seeds give independent runs, whose spread matches the block error bars.
 
 mod common;
-use common::run;
+use common::{BINARIES, run};
 use std::path::Path;
-
-const BINARIES: [&str; 11] = [
-    env!("CARGO_BIN_EXE_two-balls"),
-    env!("CARGO_BIN_EXE_hard-rods"),
-    env!("CARGO_BIN_EXE_bouncer"),
-    env!("CARGO_BIN_EXE_hard-disks"),
-    env!("CARGO_BIN_EXE_maxwellization"),
-    env!("CARGO_BIN_EXE_ion-electron"),
-    env!("CARGO_BIN_EXE_thermal-slip"),
-    env!("CARGO_BIN_EXE_conduction"),
-    env!("CARGO_BIN_EXE_convection"),
-    env!("CARGO_BIN_EXE_couette"),
-    env!("CARGO_BIN_EXE_bench"),
-];
 
 fn refused(bin: &str, args: &[&str], names: &str) {
     let dir = tempfile::tempdir().unwrap();

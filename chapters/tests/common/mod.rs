@@ -5,6 +5,21 @@
 use std::path::Path;
 use std::process::{Command, Output};
 
+/// Every binary of the chapters crate: the ten chapter studies and `bench`.
+pub const BINARIES: [&str; 11] = [
+    env!("CARGO_BIN_EXE_two-balls"),
+    env!("CARGO_BIN_EXE_hard-rods"),
+    env!("CARGO_BIN_EXE_bouncer"),
+    env!("CARGO_BIN_EXE_hard-disks"),
+    env!("CARGO_BIN_EXE_maxwellization"),
+    env!("CARGO_BIN_EXE_ion-electron"),
+    env!("CARGO_BIN_EXE_thermal-slip"),
+    env!("CARGO_BIN_EXE_conduction"),
+    env!("CARGO_BIN_EXE_convection"),
+    env!("CARGO_BIN_EXE_couette"),
+    env!("CARGO_BIN_EXE_bench"),
+];
+
 pub fn run(bin: &str, args: &[&str]) -> Output {
     Command::new(bin).args(args).output().expect("runs")
 }
