@@ -13,8 +13,8 @@ fn non_slip_floors_shrink_the_wall_jumps_of_conduction() {
     let non_slip = quick(bin, &["--walls", "non-slip"], b.path());
     assert_eq!(non_slip["inputs"]["walls"], "nonslip");
     // a non-slip hit exchanges 3/2 k_B(T_wall − T_in): smaller jumps, a larger ΔT*/ΔT (quick runs:
-    // 0.742 ± 0.020 slip, 0.849 ± 0.017 non-slip; eq 89 with each wall's factor and the measured hit
-    // rates, 0.771 ± 0.009 and 0.831 ± 0.006)
+    // 0.787 ± 0.023 slip, 0.833 ± 0.020 non-slip; eq 89 with each wall's factor and the measured hit
+    // rates, 0.786 ± 0.008 and 0.830 ± 0.007)
     let (s, n) = (value(&slip, "dT_ratio"), value(&non_slip, "dT_ratio"));
     assert!(n.0 > s.0, "slip {s:?}, non-slip {n:?}");
     // the corrected eq 89 with the factor 3/2 follows the measurement, within three error bars

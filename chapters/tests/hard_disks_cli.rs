@@ -132,6 +132,39 @@ fn bad_input_exits_2_with_one_line_naming_the_flag_and_writes_nothing() {
     assert_eq!(String::from_utf8_lossy(&out.stderr).lines().count(), 1);
 }
 
+#[test]
+fn twenty_and_forty_blocks_follow_the_same_trajectory() {
+    // closing a block reads the disks' flights without moving them: the run is the same, bit for
+    // bit, however many blocks observe it
+    let time = |blocks: &str| {
+        let dir = tempfile::tempdir().unwrap();
+        let out = hard_disks(&[
+            "--n",
+            "2000",
+            "--density",
+            "0.5",
+            "--collisions",
+            "400000",
+            "--seed",
+            "9",
+            "--blocks",
+            blocks,
+            "--out",
+            dir.path().to_str().unwrap(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let path = dir.path().join("summary.json");
+        let summary: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        summary["run"]["simulated_time"].as_f64().unwrap()
+    };
+    assert_eq!(time("20").to_bits(), time("40").to_bits());
+}
+
 fn results(dir: &std::path::Path) -> serde_json::Value {
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();

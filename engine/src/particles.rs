@@ -26,9 +26,9 @@ impl Species {
 
 /// One disk, as the event loop sees it. Kept small and contiguous: the loop touches little else.
 ///
-/// Its 56 bytes are padded to 64 and aligned to a cache line, so that every disk lies in one line:
-/// unpadded, six records in eight straddle two lines, and a load or a prefetch of a disk (the
-/// lookahead's, the candidates') brought only part of it.
+/// Its 64 bytes are aligned to a cache line, so that every disk lies in one line: unaligned, most
+/// records would straddle two lines, and a load or a prefetch of a disk (the lookahead's, the
+/// candidates') would bring only part of it.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 #[repr(align(64))]
 pub struct Particle {
@@ -38,6 +38,10 @@ pub struct Particle {
     pub v: Vec2,
     /// Local clock: the time (relative to the simulation's clock origin) at which `r` and `v` hold.
     pub t: f64,
+    /// The time (relative to the same origin) up to which observers have been told of this disk's
+    /// flight: later than `t` when a measurement read the flight without moving the disk, so that
+    /// observing never changes the stored state, and so never the trajectory.
+    pub seen: f64,
     /// Number of velocity changes so far; an event predicted with another disk stores this number and
     /// is stale once it changed.
     pub counter: u32,

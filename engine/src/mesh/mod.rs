@@ -96,7 +96,7 @@ impl<F: Flight> Mesh<F> {
             })
             .collect();
         let home = (0..sim.len())
-            .map(|i| grid.cell_of(sim.particle(i).r))
+            .map(|i| grid.cell_of(sim.state(i).0))
             .collect();
         Ok(Mesh {
             flight: sim.flight(),

@@ -11,19 +11,23 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.queue.set(self.particles.len() + k, rel);
     }
 
-    /// Brings every disk to the present, reporting the flights to `obs` (needed before reading positions
-    /// or closing a time average).
+    /// Tells `obs` of every disk's flight up to the present (needed before closing a time average),
+    /// without moving any disk: the stored states stay as the dynamics left them, so a run observed
+    /// in 20 blocks or in 40 follows the same trajectory bit for bit. Read positions with
+    /// [`Simulation::state`].
     pub fn sync<O: Observer>(&mut self, obs: &mut O) {
         // in index order, so that what observers add up does not depend on the storage order
         for i in 0..self.particles.len() {
-            self.advance(self.slot(i), obs);
+            self.report_flight(self.slot(i), obs);
         }
     }
 
     /// Multiplies every velocity by `factor` at the present (a velocity-rescaling thermostat step:
     /// it changes the kinetic energy, and every predicted event with it, so all are predicted again).
     pub fn rescale_velocities(&mut self, factor: f64) {
-        self.sync(&mut ());
+        for i in 0..self.particles.len() {
+            self.advance(i, &mut ());
+        }
         for p in &mut self.particles {
             p.v = factor * p.v;
             p.counter = p.counter.wrapping_add(1);

@@ -459,13 +459,32 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
     /// Brings disk `i` to the present along its flight (the lazy update of Fig. 2).
     #[inline]
     fn advance<O: Observer>(&mut self, i: usize, obs: &mut O) {
+        self.report_flight(i, obs);
         let p = &mut self.particles[i];
         let dt = self.now - p.t;
         if dt > 0.0 {
-            obs.flight(self.ids[i] as usize, p, dt);
             (p.r, p.v) = self.flight.advance(p.r, p.v, dt);
         }
         p.t = self.now;
+    }
+
+    /// Tells `obs` of disk `i`'s flight from where it was last told (its clock, or a later
+    /// measurement's) to the present, without moving the disk.
+    pub(super) fn report_flight<O: Observer>(&mut self, i: usize, obs: &mut O) {
+        let p = &mut self.particles[i];
+        if p.seen < p.t {
+            p.seen = p.t;
+        }
+        let dt = self.now - p.seen;
+        if dt > 0.0 {
+            let mut from = *p;
+            if from.seen > from.t {
+                (from.r, from.v) = self.flight.advance(p.r, p.v, p.seen - p.t);
+                from.t = from.seen;
+            }
+            obs.flight(self.ids[i] as usize, &from, dt);
+        }
+        p.seen = self.now;
     }
 
     /// The index of the disk in storage slot `i`.
@@ -511,6 +530,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         let dt = self.now;
         for p in &mut self.particles {
             p.t -= dt;
+            p.seen -= dt;
         }
         self.lists.shift(dt);
         for t in &mut self.timers {

@@ -136,6 +136,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 r,
                 v: d.v,
                 t: 0.0,
+                seen: 0.0,
                 counter: 0,
                 cell,
                 species: d.species as u32,
