@@ -4,6 +4,7 @@
 //! `{"value": x, "stderr": s, "reference": r, "source": "…"}`: the measured value, its error bar,
 //! the number it is compared with and where that number comes from.
 
+use engine::Counters;
 use serde_json::{Map, Value, json};
 use std::path::{Path, PathBuf};
 
@@ -55,6 +56,19 @@ impl Summary {
     /// Records a fact about the run (cost, counts).
     pub fn run(&mut self, key: &str, value: impl Into<Value>) {
         self.run.insert(key.into(), value.into());
+    }
+
+    /// Records what the events cost: the collisions, wall hits and cell crossings counted in
+    /// `events`, the CPU seconds they took, and the rate per core.
+    pub fn cost(&mut self, events: Counters, cpu_seconds: f64) {
+        self.run("collisions", events.collisions);
+        self.run("wall_hits", events.wall_hits);
+        self.run("cell_crossings", events.crossings);
+        self.run("cpu_seconds", cpu_seconds);
+        self.run(
+            "collisions_per_second",
+            events.collisions as f64 / cpu_seconds,
+        );
     }
 
     /// Records a headline result.

@@ -9,23 +9,50 @@
 
 use crate::checkpoint::Resumable;
 use engine::mesh::{Block, Mesh};
-use engine::{EventQueue, Flight, Free, InputError, Simulation, theory};
+use engine::{AreaDensity, EventQueue, Flight, Free, InputError, Simulation, init, theory};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::time::Instant;
 
-/// The slowest thermal relaxation time τ = L²/(π²κ) of a gas at area density `rho` and temperature
-/// `t` between walls `l` apart (σ = m = k_B = 1).
-pub fn thermal_relaxation_time(l: f64, rho: f64, t: f64) -> f64 {
-    l * l / (PI * PI * theory::thermal_diffusivity(rho, t))
-}
+/// A gas of N unit disks (σ = m = k_B = 1) at area density ρ_A in a square box between walls that
+/// hold it near a mean temperature: what sets a stationary study's box, its mean free path and its
+/// time scales. A study's state supplies N, ρ_A and the mean temperature; the rest follows.
+pub trait SquareGas {
+    /// The number of disks N.
+    fn n(&self) -> usize;
+    /// The area density ρ_A.
+    fn density(&self) -> AreaDensity;
+    /// The temperature at which the time scales are estimated (the mean of the walls').
+    fn mean_temperature(&self) -> f64;
 
-/// Disk–disk collisions that `n` disks at area density `rho` and temperature `t` undergo in a time
-/// `time`: N ν time/2, with Enskog's collision frequency ν (Table 4).
-pub fn collisions_in(n: usize, rho: f64, t: f64, time: f64) -> u64 {
-    let chi = theory::chi_henderson(rho);
-    let nu = theory::collision_frequency(rho, chi, 1.0, t, 1.0);
-    (0.5 * n as f64 * nu * time).ceil() as u64
+    /// The side L of the square box that holds N disks at ρ_A.
+    fn side(&self) -> f64 {
+        init::square_box_side(self.n(), self.density(), 1.0)
+    }
+    /// The number density n = N/L² = 4ρ_A/π.
+    fn number_density(&self) -> f64 {
+        4.0 * self.density().get() / PI
+    }
+    /// Enskog's mean free path ℓ (Table 4) with Henderson's χ (eq 5).
+    fn mean_free_path(&self) -> f64 {
+        let rho = self.density().get();
+        theory::mean_free_path(rho, theory::chi_henderson(rho), 1.0)
+    }
+    /// The slowest thermal relaxation time τ = L²/(π²κ) between walls L apart, κ = k/(n c_p) at
+    /// the mean temperature.
+    fn tau(&self) -> f64 {
+        let l = self.side();
+        l * l
+            / (PI * PI * theory::thermal_diffusivity(self.density().get(), self.mean_temperature()))
+    }
+    /// The disk–disk collisions in a time `time` at the mean state: N ν time/2, with Enskog's
+    /// collision frequency ν (Table 4).
+    fn collisions_in(&self, time: f64) -> u64 {
+        let rho = self.density().get();
+        let chi = theory::chi_henderson(rho);
+        let nu = theory::collision_frequency(rho, chi, 1.0, self.mean_temperature(), 1.0);
+        (0.5 * self.n() as f64 * nu * time).ceil() as u64
+    }
 }
 
 /// One step of a measurement on the observation mesh: the mesh is laid over the box at the first

@@ -22,7 +22,7 @@ use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::stationary::{collisions_in, measure_block, over, thermal_relaxation_time};
+use chapters::stationary::{SquareGas, measure_block, over};
 use clap::{Parser, ValueEnum};
 use engine::AreaDensity;
 use engine::hydrostatics::{Column, Profiles};

@@ -353,14 +353,10 @@ pub(crate) fn run_facts(s: &mut Summary, outcomes: &[&Outcome]) {
         .flat_map(|o| o.runs.iter().map(|r| r.counters))
         .fold(Counters::default(), |a, b| a + b);
     let seconds: f64 = outcomes.iter().map(|o| o.seconds()).sum();
-    s.run("collisions", c.collisions);
-    s.run("wall_hits", c.wall_hits);
-    s.run("cell_crossings", c.crossings);
+    s.cost(c, seconds);
     s.run(
         "simulated_time_per_run",
         outcomes[0].blocks.iter().map(|b| b.duration).sum::<f64>() / outcomes[0].runs.len() as f64,
     );
-    s.run("cpu_seconds", seconds);
-    s.run("collisions_per_second", c.collisions as f64 / seconds);
     s.run("note", "collisions, seconds and rates cover relaxation and measurement of every initial condition; one core per run");
 }

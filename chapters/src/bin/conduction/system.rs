@@ -26,9 +26,6 @@ pub(crate) struct State {
 pub(crate) const T_BOTTOM: f64 = 1.0;
 
 impl State {
-    pub(crate) fn side(&self) -> f64 {
-        init::square_box_side(self.n, self.density, 1.0)
-    }
     pub(crate) fn t_top(&self) -> f64 {
         T_BOTTOM * (1.0 - self.ct)
     }
@@ -37,9 +34,6 @@ impl State {
     }
     pub(crate) fn g(&self) -> f64 {
         self.fr * self.delta_t() / self.side()
-    }
-    pub(crate) fn mean_t(&self) -> f64 {
-        0.5 * (T_BOTTOM + self.t_top())
     }
     /// The floor or ceiling at temperature `t`.
     pub(crate) fn wall(&self, temperature: f64) -> Wall {
@@ -55,15 +49,6 @@ impl State {
             Floors::Slip => 1.0,
             Floors::NonSlip => 1.5,
         }
-    }
-    /// The slowest thermal mode's relaxation time τ = L²/(π²κ), κ at the mean density and the mean
-    /// of the wall temperatures.
-    pub(crate) fn tau(&self) -> f64 {
-        thermal_relaxation_time(self.side(), self.density.get(), self.mean_t())
-    }
-    /// Collisions in a time `t` at the mean state.
-    pub(crate) fn collisions_in(&self, t: f64) -> u64 {
-        collisions_in(self.n, self.density.get(), self.mean_t(), t)
     }
     pub(crate) fn check(&self) -> Result<(), InputError> {
         if !(2..=1_000_000).contains(&self.n) {
@@ -83,6 +68,18 @@ impl State {
             return Err(InputError::range("fr", self.fr, "0 ≤ Fr ≤ 10"));
         }
         Ok(())
+    }
+}
+
+impl SquareGas for State {
+    fn n(&self) -> usize {
+        self.n
+    }
+    fn density(&self) -> AreaDensity {
+        self.density
+    }
+    fn mean_temperature(&self) -> f64 {
+        0.5 * (T_BOTTOM + self.t_top())
     }
 }
 

@@ -19,7 +19,7 @@ use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells};
 use chapters::output::{Headline, Summary, read_summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::stationary::{measure_block, thermal_relaxation_time};
+use chapters::stationary::{SquareGas, measure_block};
 use clap::Parser;
 use engine::AreaDensity;
 use engine::mesh::{Block, Mesh};
@@ -164,7 +164,7 @@ impl Study for Args {
                         b.density,
                         b.fr,
                         j_factor(b.density.get()),
-                        thermal_relaxation_time(b.side(), b.density.get(), 1.0 - 0.5 * b.delta_t())
+                        b.tau()
                     );
                 }
                 (context, runs)

@@ -43,9 +43,6 @@ pub(crate) struct State {
 }
 
 impl State {
-    pub(crate) fn side(&self) -> f64 {
-        init::square_box_side(self.n, self.density, 1.0)
-    }
     /// ΔT from Ra (eq 95 with T = T_b − ΔT/2): x = ΔT/T = √(Ra/(N Fr J)), ΔT = x T_b/(1 + x/2).
     pub(crate) fn delta_t(&self) -> f64 {
         let x = (self.ra / (self.n as f64 * self.fr * j_factor(self.density.get()))).sqrt();
@@ -83,6 +80,18 @@ impl State {
             ));
         }
         Ok(())
+    }
+}
+
+impl SquareGas for State {
+    fn n(&self) -> usize {
+        self.n
+    }
+    fn density(&self) -> AreaDensity {
+        self.density
+    }
+    fn mean_temperature(&self) -> f64 {
+        T_BOTTOM - 0.5 * self.delta_t()
     }
 }
 

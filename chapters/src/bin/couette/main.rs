@@ -19,15 +19,13 @@ use chapters::exit_on_input_error;
 use chapters::fields::write_profile;
 use chapters::output::{Headline, Summary, read_summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::stationary::{
-    MeshRun, Stage, check_schedule, collisions_in, over, thermal_relaxation_time,
-};
+use chapters::stationary::{MeshRun, SquareGas, Stage, check_schedule, over};
 use clap::Parser;
 use engine::AreaDensity;
 use engine::Fields;
 use engine::grad_couette::{self as grad, TemperatureProfile};
 use engine::mesh::Block;
-use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
+use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -176,12 +174,8 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
         .iter()
         .fold(Counters::default(), |s, a| s + a.stage.counters);
     let cpu: f64 = analyses.iter().map(|a| a.stage.seconds).sum();
-    summary.run("collisions", total.collisions);
-    summary.run("wall_hits", total.wall_hits);
-    summary.run("cell_crossings", total.crossings);
+    summary.cost(total, cpu);
     summary.run("wall_seconds", wall);
-    summary.run("cpu_seconds", cpu);
-    summary.run("collisions_per_second", total.collisions as f64 / cpu);
     summary.run("state_collisions", main.stage.counters.collisions);
     summary.run("collisions_per_block", plans[0].per_block);
     summary.run("relaxation_collisions", plans[0].relax);

@@ -49,25 +49,9 @@ impl Channel {
             mesh,
         })
     }
-    pub(crate) fn side(&self) -> f64 {
-        init::square_box_side(self.n, self.density, 1.0)
-    }
-    pub(crate) fn mean_free_path(&self) -> f64 {
-        theory::mean_free_path(
-            self.density.get(),
-            theory::chi_henderson(self.density.get()),
-            1.0,
-        )
-    }
     /// ε = (v₀/2)√(m/(ρ_A T₀ N)) (eq 108): the strain of a uniform shear without slip.
     pub(crate) fn epsilon(&self) -> f64 {
         0.5 * self.v0 / (self.density.get() * T0 * self.n as f64).sqrt()
-    }
-    pub(crate) fn tau(&self) -> f64 {
-        thermal_relaxation_time(self.side(), self.density.get(), T0)
-    }
-    pub(crate) fn collisions_in(&self, time: f64) -> u64 {
-        collisions_in(self.n, self.density.get(), T0, time)
     }
     pub(crate) fn scene(&self) -> Scene {
         let wall = |velocity| Wall::MovingThermal {
@@ -117,6 +101,18 @@ impl Channel {
             plan.per_block,
             clock.elapsed().as_secs_f64(),
         )
+    }
+}
+
+impl SquareGas for Channel {
+    fn n(&self) -> usize {
+        self.n
+    }
+    fn density(&self) -> AreaDensity {
+        self.density
+    }
+    fn mean_temperature(&self) -> f64 {
+        T0
     }
 }
 

@@ -20,14 +20,10 @@ use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::stationary::{
-    MeshRun, Stage, check_schedule, collisions_in, over, thermal_relaxation_time,
-};
+use chapters::stationary::{MeshRun, SquareGas, Stage, check_schedule, over};
 use clap::Parser;
 use engine::mesh::Block;
-use engine::{
-    AreaDensity, Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory,
-};
+use engine::{AreaDensity, Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -157,12 +153,8 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
         .iter()
         .map(|(o, _)| o.a.seconds + o.b.seconds)
         .sum();
-    summary.run("collisions", total.collisions);
-    summary.run("wall_hits", total.wall_hits);
-    summary.run("cell_crossings", total.crossings);
+    summary.cost(total, cpu);
     summary.run("wall_seconds", wall);
-    summary.run("cpu_seconds", cpu);
-    summary.run("collisions_per_second", total.collisions as f64 / cpu);
     summary.run(
         "note",
         "counts and seconds cover both stages, relaxation included, of every system and initial condition; rates per core",

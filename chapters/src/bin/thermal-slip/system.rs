@@ -60,28 +60,6 @@ impl System {
         }
         Ok(s)
     }
-    pub(crate) fn number_density(&self) -> f64 {
-        4.0 * self.density.get() / PI
-    }
-    pub(crate) fn side(&self) -> f64 {
-        init::square_box_side(self.n, self.density, 1.0)
-    }
-    pub(crate) fn mean_free_path(&self) -> f64 {
-        theory::mean_free_path(
-            self.density.get(),
-            theory::chi_henderson(self.density.get()),
-            1.0,
-        )
-    }
-    pub(crate) fn mean_t(&self) -> f64 {
-        0.5 * (T_BOTTOM + self.t_top)
-    }
-    pub(crate) fn tau(&self) -> f64 {
-        thermal_relaxation_time(self.side(), self.density.get(), self.mean_t())
-    }
-    pub(crate) fn collisions_in(&self, time: f64) -> u64 {
-        collisions_in(self.n, self.density.get(), self.mean_t(), time)
-    }
     /// Walls of a stage: thermal non-slip floor and ceiling; periodic sides ((A)) or sides at the
     /// profile `sides` ((B)).
     pub(crate) fn scene(&self, sides: Option<&[f64]>) -> Scene {
@@ -120,6 +98,18 @@ impl System {
     }
 }
 
+impl SquareGas for System {
+    fn n(&self) -> usize {
+        self.n
+    }
+    fn density(&self) -> AreaDensity {
+        self.density
+    }
+    fn mean_temperature(&self) -> f64 {
+        0.5 * (T_BOTTOM + self.t_top)
+    }
+}
+
 /// How long each stage runs, in collisions.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub(crate) struct Plan {
@@ -144,7 +134,7 @@ pub(crate) fn stage_run(system: &System, sides: Option<&[f64]>, plan: Plan, seed
         init::Placement::Random,
         &mut rng,
     ));
-    let disks = init::disks_of_one_species(&r, 1.0, system.mean_t(), &mut rng);
+    let disks = init::disks_of_one_species(&r, 1.0, system.mean_temperature(), &mut rng);
     let sim = exit_on_input_error(Simulation::new(&system.scene(sides), &disks, Free, seed));
     let per_block = if sides.is_none() {
         plan.per_block_a
