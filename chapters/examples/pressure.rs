@@ -5,14 +5,14 @@
 
 use chapters::driver::{self, Common, Driver, RunResult, Study};
 use chapters::output::Headline;
-use engine::{AreaDensity, Free, InputError, Simulation, init, stats, theory};
+use engine::{AreaDensity, DiskCount, Free, InputError, Simulation, init, stats, theory};
 
 /// Z of hard disks in a periodic box against Henderson's equation of state (eqs 3–4).
 #[derive(clap::Parser)]
 struct Args {
     /// Number of disks.
-    #[arg(long, default_value_t = 400)]
-    n: usize,
+    #[arg(long, default_value = "400")]
+    n: DiskCount,
     /// Area density ρ_A = πNσ²/(4L²) (eq 2), 0 < ρ_A < 0.9069.
     #[arg(long, default_value = "0.3")]
     density: AreaDensity,
@@ -37,8 +37,9 @@ impl Study for Args {
         // the scene: N disks on a lattice, Maxwellian velocities at T = 1
         let (scene, disks) = init::periodic_lattice_gas(self.n, self.density, driver.seed())?;
         let mut sim: Simulation = Simulation::new(&scene, &disks, Free, driver.seed())?;
-        let per_block = if driver.quick() { 5 } else { 50 } * self.n as u64;
-        sim.run_collisions(20 * self.n as u64, &mut ()); // relax: the lattice melts
+        let n = self.n.get() as u64;
+        let per_block = if driver.quick() { 5 } else { 50 } * n;
+        sim.run_collisions(20 * n, &mut ()); // relax: the lattice melts
 
         // the measurement: Z = 1 + (Σ r·Δp)/(2 K t) over each block (eq 3)
         let bar = driver.collisions(per_block * self.blocks as u64);

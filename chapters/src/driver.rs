@@ -69,10 +69,14 @@ pub trait Study: clap::Parser {
     /// The binary's name: its default output folder is `out/<NAME>`, and its checkpoints carry it.
     const NAME: &'static str;
     /// The flags (clap ids) that describe a run, which `--resume` takes from the checkpoint:
-    /// giving one with `--resume` is refused.
+    /// giving one with `--resume` is refused. `seed` and `quick` always are; the id of a flattened
+    /// struct's group (such as `"Schedule"`) stands for all its flags.
     const FIXED_BY_CHECKPOINT: &'static [&'static str] = &[];
     /// What the checkpoint fixes, in words, for the refusal: what may be given with `--resume`.
     const RESUME_ACCEPTS: &'static str = "--out and --checkpoint";
+    /// Defaults of flags the study shares with others but sets for itself (clap id, value): the
+    /// lengths of a [`crate::stationary::Schedule`], for one.
+    const DEFAULTS: &'static [(&'static str, &'static str)] = &[];
 
     /// Checks the inputs beyond what parsing checks: a value out of its range, flags that
     /// contradict each other.
@@ -250,24 +254,39 @@ fn parse<S: Study>() -> (S, Driver) {
     use clap::FromArgMatches;
     let refuse = crate::refuse_arguments;
     let default_out: &'static str = Box::leak(format!("out/{}", S::NAME).into_boxed_str());
-    let command = S::command().mut_arg("out", |a| a.default_value(default_out).required(false));
+    let mut command = S::command().mut_arg("out", |a| a.default_value(default_out).required(false));
+    for &(id, value) in S::DEFAULTS {
+        command = command.mut_arg(id, |a| a.default_value(value).required(false));
+    }
     // a study that can be saved flattens the checkpoint flags; the others have no --resume
     let saves = command
         .get_arguments()
         .any(|a| a.get_id() == "checkpoint_every");
+    // the seed and --quick always come from the checkpoint; a group's id (a flattened struct's,
+    // such as "Schedule") stands for all its flags
+    let fixed: Vec<String> = ["seed", "quick"]
+        .iter()
+        .chain(S::FIXED_BY_CHECKPOINT)
+        .flat_map(
+            |&id| match command.get_groups().find(|g| g.get_id() == id) {
+                Some(group) => group.get_args().map(|a| a.to_string()).collect(),
+                None => vec![id.to_string()],
+            },
+        )
+        .collect();
     let matches = command.try_get_matches().unwrap_or_else(|e| refuse(e));
     let args = S::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e));
     let common = Common::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e));
     let saving =
         saves.then(|| checkpoint::Flags::from_arg_matches(&matches).unwrap_or_else(|e| refuse(e)));
     crate::exit_on_input_error(crate::check_output_folder(&common.out));
-    let given = |id: &&&str| {
+    let given = |id: &&String| {
         matches
             .value_source(id)
             .is_some_and(|s| s == clap::parser::ValueSource::CommandLine)
     };
     if saving.as_ref().is_some_and(|s| s.resume.is_some())
-        && let Some(flag) = S::FIXED_BY_CHECKPOINT.iter().find(given)
+        && let Some(flag) = fixed.iter().find(given)
     {
         crate::exit_on_input_error::<(), _>(Err(InputError::Contradiction(format!(
             "--{} with --resume: the saved run fixes it; give only {}",

@@ -5,6 +5,7 @@
 //! the number it is compared with and where that number comes from.
 
 use engine::Counters;
+use serde::Serialize;
 use serde_json::{Map, Value, json};
 use std::path::{Path, PathBuf};
 
@@ -47,15 +48,21 @@ pub struct Summary {
     results: Map<String, Value>,
 }
 
+/// A value as JSON: numbers, strings, lists, and the engine's checked parameters (a density, a disk
+/// count) as the numbers they hold.
+fn as_value(value: impl Serialize) -> Value {
+    serde_json::to_value(value).expect("a plain value serializes to JSON")
+}
+
 impl Summary {
     /// Records an input parameter.
-    pub fn input(&mut self, key: &str, value: impl Into<Value>) {
-        self.inputs.insert(key.into(), value.into());
+    pub fn input(&mut self, key: &str, value: impl Serialize) {
+        self.inputs.insert(key.into(), as_value(value));
     }
 
     /// Records a fact about the run (cost, counts).
-    pub fn run(&mut self, key: &str, value: impl Into<Value>) {
-        self.run.insert(key.into(), value.into());
+    pub fn run(&mut self, key: &str, value: impl Serialize) {
+        self.run.insert(key.into(), as_value(value));
     }
 
     /// Records what the events cost: the collisions, wall hits and cell crossings counted in

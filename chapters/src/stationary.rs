@@ -9,7 +9,9 @@
 
 use crate::checkpoint::Resumable;
 use engine::mesh::{Block, Mesh};
-use engine::{AreaDensity, EventQueue, Flight, Free, InputError, Simulation, init, theory};
+use engine::{
+    AreaDensity, DiskCount, EventQueue, Flight, Free, InputError, Simulation, init, theory,
+};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::time::Instant;
@@ -19,7 +21,7 @@ use std::time::Instant;
 /// time scales. A study's state supplies N, ρ_A and the mean temperature; the rest follows.
 pub trait SquareGas {
     /// The number of disks N.
-    fn n(&self) -> usize;
+    fn n(&self) -> DiskCount;
     /// The area density ρ_A.
     fn density(&self) -> AreaDensity;
     /// The temperature at which the time scales are estimated (the mean of the walls').
@@ -51,7 +53,7 @@ pub trait SquareGas {
         let rho = self.density().get();
         let chi = theory::chi_henderson(rho);
         let nu = theory::collision_frequency(rho, chi, 1.0, self.mean_temperature(), 1.0);
-        (0.5 * self.n() as f64 * nu * time).ceil() as u64
+        (0.5 * self.n().get() as f64 * nu * time).ceil() as u64
     }
 }
 
@@ -199,37 +201,91 @@ impl Stage {
     }
 }
 
-/// Checks the flags that schedule a stationary study: `runs` initial conditions of `blocks` blocks
-/// each, relaxing for `relax` and measuring for `measure` relaxation times, or for `collisions`.
-pub fn check_schedule(
-    runs: usize,
-    blocks: usize,
-    relax: f64,
-    measure: f64,
-    collisions: Option<u64>,
-) -> Result<(), InputError> {
-    if !(1..=256).contains(&runs) {
-        return Err(InputError::range("runs", runs, "1 … 256"));
+/// How long a stationary study runs, in units of its relaxation time τ: the flags that conduction,
+/// thermal slip and Couette flow share. Each study sets their defaults ([`Study::DEFAULTS`]).
+///
+/// [`Study::DEFAULTS`]: crate::driver::Study::DEFAULTS
+#[derive(clap::Args, Clone, Copy, Debug)]
+pub struct Schedule {
+    /// Relaxation before measuring, in units of the thermal relaxation time τ = L²/(π²κ).
+    #[arg(long)]
+    pub relax: f64,
+    /// Measurement per initial condition, in units of τ.
+    #[arg(long)]
+    pub measure: f64,
+    /// Collisions measured per initial condition (overrides --measure).
+    #[arg(long)]
+    pub collisions: Option<u64>,
+    /// Independent initial conditions (run in parallel).
+    #[arg(long)]
+    pub runs: usize,
+    /// Blocks per initial condition, for the error bars.
+    #[arg(long)]
+    pub blocks: usize,
+}
+
+impl Schedule {
+    /// Checks every length; a study's error bars need at least `min_blocks` blocks.
+    pub fn check(&self, min_blocks: usize) -> Result<(), InputError> {
+        if !(1..=256).contains(&self.runs) {
+            return Err(InputError::range("runs", self.runs, "1 … 256"));
+        }
+        if !(min_blocks..=1000).contains(&self.blocks) {
+            return Err(InputError::range(
+                "blocks",
+                self.blocks,
+                format!("{min_blocks} … 1000"),
+            ));
+        }
+        if !(0.0..=1e4).contains(&self.relax) {
+            return Err(InputError::range(
+                "relax",
+                self.relax,
+                "0 … 10000 relaxation times",
+            ));
+        }
+        if !(self.measure > 0.0 && self.measure <= 1e5) {
+            return Err(InputError::range(
+                "measure",
+                self.measure,
+                "0 < x ≤ 100000 relaxation times",
+            ));
+        }
+        if self.collisions == Some(0) {
+            return Err(InputError::range("collisions", 0, "≥ 1"));
+        }
+        Ok(())
     }
-    if !(2..=1000).contains(&blocks) {
-        return Err(InputError::range("blocks", blocks, "2 … 1000"));
+
+    /// The collisions of the relaxation and of the measurement of one state of `gas`. A `--quick`
+    /// run passes `quick`, the caps in τ of its relaxation and its measurement.
+    pub fn collisions(&self, gas: &impl SquareGas, quick: Option<(f64, f64)>) -> (u64, u64) {
+        let (relax, measure) = match quick {
+            Some((r, m)) => (self.relax.min(r), self.measure.min(m)),
+            None => (self.relax, self.measure),
+        };
+        let tau = gas.tau();
+        let measured = self
+            .collisions
+            .unwrap_or_else(|| gas.collisions_in(measure * tau));
+        (gas.collisions_in(relax * tau), measured)
     }
-    if !(0.0..=1e4).contains(&relax) {
-        return Err(InputError::range(
-            "relax",
+
+    /// The plan of one state of `gas`: its relaxation, and its measurement cut into blocks.
+    pub fn plan(&self, gas: &impl SquareGas, quick: Option<(f64, f64)>) -> Plan {
+        let (relax, measured) = self.collisions(gas, quick);
+        Plan {
             relax,
-            "0 … 10000 relaxation times",
-        ));
+            blocks: self.blocks,
+            per_block: measured.div_ceil(self.blocks as u64).max(1),
+        }
     }
-    if !(measure > 0.0 && measure <= 1e5) {
-        return Err(InputError::range(
-            "measure",
-            measure,
-            "0 < x ≤ 100000 relaxation times",
-        ));
-    }
-    if collisions == Some(0) {
-        return Err(InputError::range("collisions", 0, "≥ 1"));
-    }
-    Ok(())
+}
+
+/// How long a state runs, in collisions: a relaxation, then `blocks` blocks of `per_block`.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
+pub struct Plan {
+    pub relax: u64,
+    pub blocks: usize,
+    pub per_block: u64,
 }

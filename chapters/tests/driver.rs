@@ -48,6 +48,7 @@ fn the_template_study_measures_z_and_refuses_a_density_past_close_packing() {
     // an ideal gas's Z = 1 is far outside the error bar: the measurement sees the collisions
     assert!((z - 1.0).abs() > 50.0 * e);
     assert_refused(&bin, &["--density", "0.95"], "density");
+    assert_refused(&bin, &["--n", "0"], "n ≥ 1");
     assert_refused(&bin, &["--blocks", "1"], "blocks");
     assert_refused(&bin, &["--seed", "x"], "--seed");
 }

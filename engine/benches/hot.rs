@@ -5,7 +5,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use engine::prediction::pair_time;
-use engine::{AreaDensity, Cbt, Cbt4, EventQueue, Free, Simulation, Vec2, init};
+use engine::{AreaDensity, Cbt, Cbt4, DiskCount, EventQueue, Free, Simulation, Vec2, init};
 use std::hint::black_box;
 
 fn prediction(c: &mut Criterion) {
@@ -40,8 +40,12 @@ fn trees(c: &mut Criterion) {
 /// A periodic gas of `n` disks at density `rho` (cells of side `cell_side`, or the default),
 /// relaxed for 10 collisions per disk.
 fn gas(n: usize, rho: f64, cell_side: Option<f64>) -> Simulation {
-    let (mut scene, disks) =
-        init::periodic_lattice_gas(n, AreaDensity::new(rho).expect("ρ_A"), 1).expect("placeable");
+    let (mut scene, disks) = init::periodic_lattice_gas(
+        DiskCount::new(n).expect("N"),
+        AreaDensity::new(rho).expect("ρ_A"),
+        1,
+    )
+    .expect("placeable");
     scene.cell_side = cell_side;
     let mut sim: Simulation = Simulation::new(&scene, &disks, Free, 1).expect("valid");
     sim.run_collisions(10 * n as u64, &mut ());

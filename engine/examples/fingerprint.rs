@@ -6,7 +6,7 @@
 //!
 //! An optimisation of the engine that leaves the dynamics alone leaves this number unchanged:
 //! `10000 0.3 3000000` gives `8ab58b5158e8a589`, from any queue, storage order or build of the engine.
-use engine::{AreaDensity, Free, Simulation, init};
+use engine::{AreaDensity, DiskCount, Free, Simulation, init};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -22,7 +22,7 @@ fn main() {
         arg(3, "COLLISIONS: a number of collisions") as u64,
     );
     let (scene, disks) = AreaDensity::new(rho)
-        .and_then(|rho| init::periodic_lattice_gas(n, rho, 1))
+        .and_then(|rho| init::periodic_lattice_gas(DiskCount::new(n)?, rho, 1))
         .unwrap_or_else(|e| {
             eprintln!("error: {e}");
             std::process::exit(2)

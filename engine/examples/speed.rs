@@ -5,7 +5,7 @@
 //! timed run also feeds an M × M observation mesh, to show what measuring costs. The book's speed
 //! chapter compares engines with it, step by step (`book/speed-pairs.sh` runs two builds at once);
 //! the `bench` binary compares the event queues.
-use engine::{AreaDensity, Free, Mesh, Simulation, init};
+use engine::{AreaDensity, DiskCount, Free, Mesh, Simulation, init};
 
 /// Argument `k`, if given; one that does not parse is an error, exit code 2.
 fn arg<T: std::str::FromStr>(args: &[String], k: usize, what: &str) -> Option<T> {
@@ -23,7 +23,7 @@ fn main() {
     let rho: f64 = arg(&args, 2, "RHO: an area density (a number)").unwrap_or(0.3);
     let mesh: Option<usize> = arg(&args, 3, "M: mesh cells per side (a positive integer)");
     let (scene, disks) = AreaDensity::new(rho)
-        .and_then(|rho| init::periodic_lattice_gas(n, rho, 1))
+        .and_then(|rho| init::periodic_lattice_gas(DiskCount::new(n)?, rho, 1))
         .unwrap_or_else(|e| {
             eprintln!("error: {e}");
             std::process::exit(2)

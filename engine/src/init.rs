@@ -5,7 +5,7 @@
 //! total momentum and scaled so the kinetic temperature 2K/(dN) is exactly T.
 
 use crate::error::InputError;
-use crate::params::AreaDensity;
+use crate::params::{AreaDensity, DiskCount};
 use crate::simulation::{Disk, Scene};
 use crate::vec2::Vec2;
 use crate::walls::Walls;
@@ -28,8 +28,8 @@ pub enum Placement {
 }
 
 /// Side L of the square box holding `n` disks of diameter `sigma` at area density `density` (eq 2).
-pub fn square_box_side(n: usize, density: AreaDensity, sigma: f64) -> f64 {
-    (std::f64::consts::PI * n as f64 * sigma * sigma / (4.0 * density.get())).sqrt()
+pub fn square_box_side(n: DiskCount, density: AreaDensity, sigma: f64) -> f64 {
+    (std::f64::consts::PI * n.get() as f64 * sigma * sigma / (4.0 * density.get())).sqrt()
 }
 
 /// Checks a temperature: T > 0 and finite.
@@ -67,16 +67,14 @@ fn fitting_lattice(
 /// Positions of `n` disks of diameter `sigma` in an `l[0] × l[1]` box; `periodic[a]` says whether axis
 /// `a` is periodic (sites may then sit anywhere) or walled (centres at least σ/2 from the walls).
 pub fn positions<R: Rng>(
-    n: usize,
+    n: DiskCount,
     l: [f64; 2],
     periodic: [bool; 2],
     sigma: f64,
     placement: Placement,
     rng: &mut R,
 ) -> Result<Vec<Vec2>, InputError> {
-    if n == 0 {
-        return Err(InputError::range("n", 0, "n ≥ 1"));
-    }
+    let n = n.get();
     match placement {
         Placement::Random => random_positions(n, l, periodic, sigma, rng),
         Placement::Triangular | Placement::Square => {
@@ -316,15 +314,15 @@ pub fn disks_of_one_species<R: Rng>(
 /// `placement`, Maxwellian at `temperature`. Returns the scene (no timers) and the disks.
 ///
 /// ```
-/// use engine::{AreaDensity, init, Walls};
+/// use engine::{AreaDensity, DiskCount, init, Walls};
 /// let mut rng = <rand_xoshiro::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(1);
-/// let rho = AreaDensity::new(0.3).unwrap();
-/// let (scene, disks) = init::square_box_gas(500, rho, Walls::periodic(), init::Placement::Triangular, 1.0, &mut rng).unwrap();
+/// let (n, rho) = (DiskCount::new(500).unwrap(), AreaDensity::new(0.3).unwrap());
+/// let (scene, disks) = init::square_box_gas(n, rho, Walls::periodic(), init::Placement::Triangular, 1.0, &mut rng).unwrap();
 /// assert_eq!(disks.len(), 500);
-/// assert!((scene.lx - init::square_box_side(500, rho, 1.0)).abs() < 1e-12);
+/// assert!((scene.lx - init::square_box_side(n, rho, 1.0)).abs() < 1e-12);
 /// ```
 pub fn square_box_gas<R: Rng>(
-    n: usize,
+    n: DiskCount,
     density: AreaDensity,
     walls: Walls,
     placement: Placement,
@@ -346,7 +344,7 @@ pub fn square_box_gas<R: Rng>(
 /// on a triangular lattice, Maxwellian at T = 1, drawn from a Xoshiro256++ generator seeded with
 /// `seed`.
 pub fn periodic_lattice_gas(
-    n: usize,
+    n: DiskCount,
     density: AreaDensity,
     seed: u64,
 ) -> Result<(Scene, Vec<Disk>), InputError> {

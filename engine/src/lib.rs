@@ -6,9 +6,9 @@
 //! minima, algorithm cells with cell-crossing events, and lazily updated particle clocks.
 //!
 //! ```
-//! use engine::{init, AreaDensity, Free, Scene, Simulation, Walls};
+//! use engine::{init, AreaDensity, DiskCount, Free, Scene, Simulation, Walls};
 //! use rand::SeedableRng;
-//! let n = 100;
+//! let n = DiskCount::new(100).unwrap();
 //! let l = init::square_box_side(n, AreaDensity::new(0.3).unwrap(), 1.0);
 //! let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
 //! let r = init::positions(n, [l, l], [true, true], 1.0, init::Placement::Triangular, &mut rng).unwrap();
@@ -51,7 +51,7 @@ pub use fel::{Calendar, Cbt, Cbt4, EventQueue, LazyHeap, LinearScan};
 pub use flight::{Flight, Free, Gravity};
 pub use mesh::{Block, Fields, Mesh};
 pub use observe::{Contact, Observer, SpeedHistogram};
-pub use params::AreaDensity;
+pub use params::{AreaDensity, DiskCount};
 pub use particles::{Particle, Species};
 pub use potential::{PairPotential, Shell, Steps};
 pub use simulation::{Counters, Disk, Outcome, Scene, Simulation, WallTally};

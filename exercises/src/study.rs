@@ -225,10 +225,11 @@ pub fn simulate(
     let start = std::time::Instant::now();
     let walls = scene == Scene::ThermalWalls;
     let rho = engine::AreaDensity::new(rho).map_err(|e| e.to_string())?;
-    let l = engine::init::square_box_side(n, rho, 1.0);
+    let count = engine::DiskCount::new(n).map_err(|e| e.to_string())?;
+    let l = engine::init::square_box_side(count, rho, 1.0);
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
     let placed = engine::init::positions(
-        n,
+        count,
         [l, l],
         [!walls, !walls],
         1.0,

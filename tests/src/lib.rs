@@ -1,7 +1,7 @@
 //! Shared set-ups for the cross-crate tests: the same initial state handed to the engine and to the
 //! reference solutions.
 
-use engine::{AreaDensity, Disk, Flight, Free, Scene, Simulation, Wall, Walls, init};
+use engine::{AreaDensity, Disk, DiskCount, Flight, Free, Scene, Simulation, Wall, Walls, init};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use solutions::problem_1_4::HardDisks;
@@ -31,7 +31,7 @@ pub fn square_box_disks(
         init::Placement::Triangular
     };
     let (scene, disks) = init::square_box_gas(
-        n,
+        DiskCount::new(n).expect("n ≥ 1"),
         AreaDensity::new(rho).expect("ρ_A"),
         walls,
         placement,
@@ -75,7 +75,7 @@ pub fn gas_between_walls<F: Flight>(
 /// 300 unit disks at random in the 40 × 40 box of `scene` (periodic sideways), with Maxwellian
 /// velocities at temperature `t0`, under the law of flight `flight`.
 pub fn gas_in<F: Flight>(scene: &Scene, t0: f64, flight: F, seed: u64) -> Simulation<F> {
-    let (n, l) = (300, 40.0);
+    let (n, l) = (DiskCount::new(300).expect("n ≥ 1"), 40.0);
     let mut g = rng(seed);
     let r = init::positions(
         n,

@@ -2,7 +2,8 @@
 
 use cross_tests::square_box_disks;
 use engine::{
-    AreaDensity, Disk, Free, Gravity, InputError, Scene, Simulation, Vec2, Wall, Walls, init,
+    AreaDensity, Disk, DiskCount, Free, Gravity, InputError, Scene, Simulation, Vec2, Wall, Walls,
+    init,
 };
 
 fn message(e: InputError) -> String {
@@ -20,9 +21,13 @@ fn density_above_close_packing_is_refused() {
 #[test]
 fn density_the_lattice_cannot_hold_in_this_box_is_refused() {
     // 0.90 is below close packing but a square box of 100 disks cannot hold it
-    let l = init::square_box_side(100, AreaDensity::new(0.90).unwrap(), 1.0);
+    let l = init::square_box_side(
+        DiskCount::new(100).unwrap(),
+        AreaDensity::new(0.90).unwrap(),
+        1.0,
+    );
     let e = init::positions(
-        100,
+        DiskCount::new(100).unwrap(),
         [l, l],
         [true, true],
         1.0,
@@ -30,9 +35,13 @@ fn density_the_lattice_cannot_hold_in_this_box_is_refused() {
         &mut cross_tests::rng(1),
     );
     assert!(message(e.unwrap_err()).contains("density"));
-    let l = init::square_box_side(100, AreaDensity::new(0.6).unwrap(), 1.0);
+    let l = init::square_box_side(
+        DiskCount::new(100).unwrap(),
+        AreaDensity::new(0.6).unwrap(),
+        1.0,
+    );
     let e = init::positions(
-        100,
+        DiskCount::new(100).unwrap(),
         [l, l],
         [true, true],
         1.0,

@@ -1,7 +1,7 @@
 //! Conservation laws and the hard-core constraint over long runs (release profile).
 
 use cross_tests::{engine_for, rng, square_box_disks};
-use engine::{Gravity, Scene, Simulation, Walls, init};
+use engine::{DiskCount, Gravity, Scene, Simulation, Walls, init};
 
 #[test]
 fn energy_and_momentum_conserved_to_round_off_over_a_million_collisions() {
@@ -21,7 +21,7 @@ fn kinetic_plus_potential_energy_conserved_under_gravity() {
     let (lx, ly) = (30.0, 40.0);
     let mut g = rng(2);
     let r = init::positions(
-        n,
+        DiskCount::new(n).unwrap(),
         [lx, ly],
         [false, false],
         1.0,

@@ -2,7 +2,7 @@
 //! force over periodic images), and the velocities have zero momentum and kinetic temperature exactly T.
 
 use cross_tests::rng;
-use engine::{AreaDensity, Vec2, init};
+use engine::{AreaDensity, DiskCount, Vec2, init};
 
 fn closest_pair(r: &[Vec2], l: [f64; 2], periodic: [bool; 2]) -> f64 {
     let mut best = f64::INFINITY;
@@ -34,8 +34,20 @@ fn every_placement_fits_n_disks_without_overlap_inside_the_box() {
     ];
     for (placement, rho, periodic) in cases {
         let n = 300;
-        let l = init::square_box_side(n, AreaDensity::new(rho).unwrap(), 1.0);
-        let r = init::positions(n, [l, l], periodic, 1.0, placement, &mut rng(8)).unwrap();
+        let l = init::square_box_side(
+            DiskCount::new(n).unwrap(),
+            AreaDensity::new(rho).unwrap(),
+            1.0,
+        );
+        let r = init::positions(
+            DiskCount::new(n).unwrap(),
+            [l, l],
+            periodic,
+            1.0,
+            placement,
+            &mut rng(8),
+        )
+        .unwrap();
         assert_eq!(r.len(), n);
         let closest = closest_pair(&r, [l, l], periodic);
         assert!(
@@ -63,9 +75,13 @@ fn every_placement_fits_n_disks_without_overlap_inside_the_box() {
 fn square_lattice_cannot_exceed_its_own_close_packing() {
     // a square lattice packs at most π/4 ≈ 0.785
     let n = 400;
-    let l = init::square_box_side(n, AreaDensity::new(0.80).unwrap(), 1.0);
+    let l = init::square_box_side(
+        DiskCount::new(n).unwrap(),
+        AreaDensity::new(0.80).unwrap(),
+        1.0,
+    );
     let e = init::positions(
-        n,
+        DiskCount::new(n).unwrap(),
         [l, l],
         [true, true],
         1.0,

@@ -4,7 +4,8 @@
 
 use cross_tests::rng;
 use engine::{
-    AreaDensity, Free, Gravity, PairPotential, Scene, Simulation, Species, Steps, Wall, Walls, init,
+    AreaDensity, DiskCount, Free, Gravity, PairPotential, Scene, Simulation, Species, Steps, Wall,
+    Walls, init,
 };
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -96,7 +97,7 @@ fn try_run(p: &Params) -> Result<f64, engine::InputError> {
         init::Placement::Triangular
     };
     let (mut scene, disks): (Scene, _) = init::square_box_gas(
-        p.n,
+        DiskCount::new(p.n)?,
         AreaDensity::new(p.density)?,
         walls,
         placement,

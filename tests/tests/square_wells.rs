@@ -4,7 +4,8 @@
 
 use cross_tests::rng;
 use engine::{
-    AreaDensity, Disk, Free, PairPotential, Scene, Simulation, Species, Steps, Vec2, Walls, init,
+    AreaDensity, Disk, DiskCount, Free, PairPotential, Scene, Simulation, Species, Steps, Vec2,
+    Walls, init,
 };
 use solutions::problem_2_5::{Pair, Wells};
 
@@ -18,7 +19,7 @@ fn gas(
     species: Vec<Species>,
 ) -> (Scene, Vec<Disk>) {
     let (mut scene, mut disks) = init::square_box_gas(
-        n,
+        DiskCount::new(n).unwrap(),
         AreaDensity::new(rho).unwrap(),
         Walls::periodic(),
         init::Placement::Triangular,

@@ -214,7 +214,7 @@ impl Observer for Contacts {
 
 /// Z from an engine run, against the exact virial sum and Henderson.
 pub fn virial_pressure(f: fn(&[(Vec2, Vec2)], f64, f64) -> f64) -> Verdict {
-    let (n, rho) = (400, 0.3);
+    let (n, rho) = (engine::DiskCount::new(400).expect("n ≥ 1"), 0.3);
     let l = init::square_box_side(
         n,
         engine::AreaDensity::new(rho).expect("below close packing"),

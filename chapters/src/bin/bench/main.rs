@@ -21,7 +21,7 @@ use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use clap::Parser;
-use engine::AreaDensity;
+use engine::{AreaDensity, DiskCount};
 use engine::{Calendar, Cbt, Cbt4, InputError, LazyHeap, LinearScan};
 use measure::{Point, measure, measure_solution};
 use serde_json::Value;
@@ -99,10 +99,11 @@ impl Study for Args {
         } else {
             (args.n_max, 500_000)
         };
-        let sizes: Vec<usize> = (2..=7)
+        let sizes = (2..=7)
             .map(|k| 10usize.pow(k))
             .filter(|&n| n <= n_max)
-            .collect();
+            .map(DiskCount::new)
+            .collect::<Result<Vec<_>, _>>()?;
         let clock = Instant::now();
         let mut points = Vec::new();
         let bar = driver.steps(
@@ -111,7 +112,7 @@ impl Study for Args {
         );
         for &density in &args.densities {
             for &n in &sizes {
-                let collisions = (args.collisions_per_disk * n as u64).max(floor);
+                let collisions = (args.collisions_per_disk * n.get() as u64).max(floor);
                 let run = |p: Result<Point, InputError>| exit_on_input_error(p);
                 points.push(run(measure::<Cbt4>(
                     "cbt4",
@@ -137,7 +138,7 @@ impl Study for Args {
                 let calendar =
                     measure::<Calendar>("calendar", n, density, collisions, args.common.seed);
                 points.push(run(calendar));
-                if n <= 3_000 {
+                if n.get() <= 3_000 {
                     let scan = measure::<LinearScan>(
                         "scan",
                         n,
@@ -148,11 +149,11 @@ impl Study for Args {
                     points.push(run(scan));
                 }
                 // the O(N²) program is bearable at N = 100 only (it checks 9 images of every pair)
-                if n <= 100 {
+                if n.get() <= 100 {
                     points.push(run(measure_solution(
                         n,
                         density,
-                        5 * n as u64,
+                        5 * n.get() as u64,
                         args.common.seed,
                     )));
                 }

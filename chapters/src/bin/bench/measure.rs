@@ -1,7 +1,7 @@
 //! One timed run of the engine on an equilibrium scene, and of the O(N²) program of Problem 1.4.
 
 use engine::AreaDensity;
-use engine::{EventQueue, Free, InputError, Simulation, init};
+use engine::{DiskCount, EventQueue, Free, InputError, Simulation, init};
 use serde_json::{Value, json};
 use std::time::Instant;
 
@@ -22,7 +22,7 @@ pub struct Point {
 
 pub fn measure<Q: EventQueue>(
     queue: &'static str,
-    n: usize,
+    n: DiskCount,
     density: AreaDensity,
     collisions: u64,
     seed: u64,
@@ -33,7 +33,7 @@ pub fn measure<Q: EventQueue>(
 /// As [`measure`], with the scene adjusted by `tune` (cell side, list capacity).
 pub fn measure_tuned<Q: EventQueue>(
     queue: &'static str,
-    n: usize,
+    n: DiskCount,
     density: AreaDensity,
     collisions: u64,
     seed: u64,
@@ -43,7 +43,7 @@ pub fn measure_tuned<Q: EventQueue>(
     tune(&mut scene);
     let mut sim: Simulation<Free, Q> = Simulation::new(&scene, &disks, Free, seed)?;
     // relax: 10 collisions per disk melt the lattice
-    sim.run_collisions(10 * n as u64, &mut ());
+    sim.run_collisions(10 * n.get() as u64, &mut ());
     let c0 = sim.counters();
     let clock = Instant::now();
     sim.run_collisions(collisions, &mut ());
@@ -51,7 +51,7 @@ pub fn measure_tuned<Q: EventQueue>(
     let c = sim.counters() - c0;
     Ok(Point {
         queue,
-        n,
+        n: n.get(),
         density: density.get(),
         overflows: c.overflows as f64 / c.collisions as f64,
         rate: c.collisions as f64 / seconds,
@@ -84,7 +84,7 @@ impl Point {
 /// The straightforward O(N²) program of Problem 1.4 (`solutions::problem_1_4`) on the same scene,
 /// timed from the lattice (it is too slow to relax first).
 pub fn measure_solution(
-    n: usize,
+    n: DiskCount,
     density: AreaDensity,
     collisions: u64,
     seed: u64,
@@ -99,7 +99,7 @@ pub fn measure_solution(
     }
     Ok(Point {
         queue: "o(n2)",
-        n,
+        n: n.get(),
         density: density.get(),
         rate: collisions as f64 / clock.elapsed().as_secs_f64(),
         bytes: 32.0,

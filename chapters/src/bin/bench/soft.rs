@@ -5,7 +5,7 @@ use crate::Args;
 use chapters::exit_on_input_error;
 use chapters::output::{Summary, table_json, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use engine::AreaDensity;
+use engine::{AreaDensity, DiskCount};
 use engine::{Free, Simulation, init};
 use std::time::Instant;
 
@@ -35,7 +35,7 @@ struct SoftRun {
 }
 
 fn soft_run(
-    n: usize,
+    n: DiskCount,
     density: AreaDensity,
     steepness: i32,
     dt: f64,
@@ -78,7 +78,7 @@ fn soft_run(
 }
 
 pub fn soft(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let n = if args.common.quick { 400 } else { 1000 };
+    let n = DiskCount::new(if args.common.quick { 400 } else { 1000 })?;
     let times = if args.common.quick {
         (1.0, 2.0)
     } else {
@@ -94,11 +94,14 @@ pub fn soft(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
         let (scene, disks) =
             exit_on_input_error(init::periodic_lattice_gas(n, density, args.common.seed));
         let mut sim: Simulation = exit_on_input_error(Simulation::new(&scene, &disks, Free, 1));
-        sim.run_collisions(20 * n as u64, &mut ());
+        sim.run_collisions(20 * n.get() as u64, &mut ());
         let (mut zs, clock, t0) = (Vec::new(), Instant::now(), sim.time());
         for _ in 0..20 {
             let (w0, tb) = (sim.virial(), sim.time());
-            sim.run_collisions(if args.common.quick { 5 } else { 50 } * n as u64, &mut ());
+            sim.run_collisions(
+                if args.common.quick { 5 } else { 50 } * n.get() as u64,
+                &mut (),
+            );
             zs.push(1.0 + (sim.virial() - w0) / (2.0 * (sim.time() - tb) * sim.kinetic_energy()));
         }
         let edmd_cost = clock.elapsed().as_secs_f64() / (sim.time() - t0);

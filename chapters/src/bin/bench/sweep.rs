@@ -6,7 +6,7 @@ use crate::measure::measure_tuned;
 use chapters::exit_on_input_error;
 use chapters::output::{Summary, table_json, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use engine::Cbt4;
+use engine::{Cbt4, DiskCount};
 use std::time::Instant;
 
 /// The columns of `sweep.csv` and of the points in `summary.json`: `parameter` 0 varies the list
@@ -27,7 +27,7 @@ const HEADER: [&str; 10] = [
 /// The sweep: list capacity (with the default cells) and cell side (with 12 slots), and the
 /// default grid itself (`parameter` 0, 1 and 2 in `sweep.csv`).
 pub fn sweep(args: &Args) -> Result<(), Box<dyn std::error::Error>> {
-    let n = if args.common.quick { 2_000 } else { 10_000 };
+    let n = DiskCount::new(if args.common.quick { 2_000 } else { 10_000 })?;
     let collisions = if args.common.quick {
         100_000
     } else {

@@ -22,12 +22,12 @@ use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::stationary::{SquareGas, measure_block, over};
+use chapters::stationary::{Plan, Schedule, SquareGas, measure_block, over};
 use clap::{Parser, ValueEnum};
-use engine::AreaDensity;
 use engine::hydrostatics::{Column, Profiles};
 use engine::mesh::{Block, Mesh};
 use engine::stats::{line_fit, mean_stderr};
+use engine::{AreaDensity, DiskCount};
 use engine::{Counters, Flight, Free, Gravity, InputError, Scene, Side, Simulation, Wall, Walls};
 use engine::{init, theory};
 use rand::SeedableRng;
@@ -65,8 +65,8 @@ enum Sweep {
 )]
 struct Args {
     /// Number of disks.
-    #[arg(long, default_value_t = 1521)]
-    n: usize,
+    #[arg(long, default_value = "1521")]
+    n: DiskCount,
     /// Mean area density ρ̄_A = πNσ²/(4 L_X L_Z).
     #[arg(long, default_value = "0.2")]
     density: AreaDensity,
@@ -83,21 +83,9 @@ struct Args {
     /// Observation mesh cells per side.
     #[arg(long, default_value_t = 15)]
     mesh: usize,
-    /// Relaxation, in units of the thermal relaxation time τ = L²/(π²κ).
-    #[arg(long, default_value_t = 10.0)]
-    relax: f64,
-    /// Measurement per initial condition, in units of τ.
-    #[arg(long, default_value_t = 30.0)]
-    measure: f64,
-    /// Collisions measured per initial condition (overrides --measure).
-    #[arg(long)]
-    collisions: Option<u64>,
-    /// Independent initial conditions (run in parallel).
-    #[arg(long, default_value_t = 4)]
-    runs: usize,
-    /// Blocks per initial condition, for the error bars.
-    #[arg(long, default_value_t = 10)]
-    blocks: usize,
+    // with --resume, --collisions may extend the measurement to a new total per initial condition
+    #[command(flatten)]
+    schedule: Schedule,
     /// Read --fr as Fr* = m g L_Z/(k_B ΔT*), on the bulk temperature difference (the notes' Figs 9–10):
     /// a short pilot run measures ΔT*/ΔT and sets g. The density sweep always holds Fr* = H(ρ̄_A).
     #[arg(long)]
@@ -128,20 +116,8 @@ fn check(args: &Args, state: &State) -> Result<(), InputError> {
             "4 … 200 cells per side",
         ));
     }
-    if !(1..=256).contains(&args.runs) {
-        return Err(InputError::range("runs", args.runs, "1 … 256"));
-    }
-    if !(4..=1000).contains(&args.blocks) {
-        return Err(InputError::range("blocks", args.blocks, "4 … 1000"));
-    }
-    for (name, x) in [("relax", args.relax), ("measure", args.measure)] {
-        if !(0.0..=1e4).contains(&x) || (name == "measure" && x == 0.0) {
-            return Err(InputError::range(name, x, "0 < x ≤ 10000 relaxation times"));
-        }
-    }
-    if args.collisions == Some(0) {
-        return Err(InputError::range("collisions", 0, "≥ 1"));
-    }
+    // flow χ² needs B > 3 blocks (its mean at rest is (B − 1)/(B − 3))
+    args.schedule.check(4)?;
     // the mesh must leave at least a disk's width per row
     if state.side() / (args.mesh as f64) < 1.0 {
         return Err(InputError::range(
@@ -157,7 +133,7 @@ impl Args {
     /// The state the flags describe (a reduced N with --quick).
     fn base(&self) -> State {
         State {
-            n: self.common.reduced(self.n, 400),
+            n: self.common.reduced(self.n, self.n.at_most(400)),
             density: self.density,
             fr: self.fr,
             ct: self.ct,
@@ -169,8 +145,14 @@ impl Args {
 impl Study for Args {
     const NAME: &'static str = "conduction";
     const FIXED_BY_CHECKPOINT: &'static [&'static str] = &[
-        "n", "density", "fr", "ct", "walls", "mesh", "relax", "measure", "runs", "blocks", "seed",
-        "quick", "fr_star",
+        "n", "density", "fr", "ct", "walls", "mesh", "relax", "measure", "runs", "blocks",
+        "fr_star",
+    ];
+    const DEFAULTS: &'static [(&'static str, &'static str)] = &[
+        ("relax", "10"),
+        ("measure", "30"),
+        ("runs", "4"),
+        ("blocks", "10"),
     ];
     const RESUME_ACCEPTS: &'static str = "--collisions, --out and --checkpoint";
     fn check(&self) -> Result<(), InputError> {
@@ -211,7 +193,7 @@ fn sweep_study(sweep: Sweep, args: &Args, driver: &Driver) -> RunResult {
     let mut states = sweep_states(sweep, args.base(), &args.values)?;
     if driver.quick() {
         for s in &mut states {
-            s.n = s.n.min(400);
+            s.n = s.n.at_most(400);
         }
     }
     for s in &states {

@@ -179,7 +179,7 @@ pub(crate) fn write_state(o: &Outcome, plan: Plan, args: &Args, driver: &Driver)
     run_facts(&mut summary, &[o]);
     summary.run("tau", o.state.tau());
     summary.run("collisions_per_tau", o.state.collisions_in(o.state.tau()));
-    let notes_t_diff = 8.0 * o.state.density.get() * o.state.n as f64;
+    let notes_t_diff = 8.0 * o.state.density.get() * o.state.n.get() as f64;
     summary.run("notes_t_diff_collisions_per_disk", notes_t_diff);
     let s = &mut summary;
     s.result(
@@ -339,12 +339,12 @@ pub(crate) fn inputs(s: &mut Summary, args: &Args, state: &State, plan: Plan) {
     s.input("walls", format!("{:?}", state.walls).to_lowercase());
     s.input("t_bottom", T_BOTTOM);
     s.input("mesh", args.mesh);
-    s.input("relax_tau", args.relax);
-    s.input("measure_tau", args.measure);
+    s.input("relax_tau", args.schedule.relax);
+    s.input("measure_tau", args.schedule.measure);
     s.input("relax_collisions", plan.relax);
     s.input("collisions_per_run", plan.per_block * plan.blocks as u64);
-    s.input("runs", args.runs);
-    s.input("blocks", args.blocks);
+    s.input("runs", args.schedule.runs);
+    s.input("blocks", args.schedule.blocks);
 }
 
 pub(crate) fn run_facts(s: &mut Summary, outcomes: &[&Outcome]) {

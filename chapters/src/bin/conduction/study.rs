@@ -18,12 +18,12 @@ pub(crate) fn checkpointed_study(
             base
         };
         let plan = plan_for(&state, args);
-        let runs = (0..args.runs as u64)
+        let runs = (0..args.schedule.runs as u64)
             .map(|k| Initial::new(&state, plan, args.mesh, driver.seed() + k))
             .collect();
         ((state, plan), runs)
     });
-    if let (true, Some(c)) = (resuming, args.collisions) {
+    if let (true, Some(c)) = (resuming, args.schedule.collisions) {
         let blocks = (c / plan.per_block) as usize;
         if blocks < plan.blocks {
             return Err(Box::new(InputError::range(
@@ -50,7 +50,7 @@ pub(crate) fn checkpointed_study(
 }
 
 pub(crate) fn study(state: State, plan: Plan, args: &Args, seed: u64) -> Outcome {
-    let runs = (0..args.runs as u64)
+    let runs = (0..args.schedule.runs as u64)
         .into_par_iter()
         .map(|k| run(&state, plan, args.mesh, seed + k))
         .collect();
@@ -72,21 +72,10 @@ pub(crate) fn with_fr_star(state: State, args: &Args, seed: u64) -> State {
     }
 }
 
+/// The plan of a state; a `--quick` run relaxes for at most 5 τ and measures at most 20.
 pub(crate) fn plan_for(state: &State, args: &Args) -> Plan {
-    let tau = state.tau();
-    let (relax, measure) = if args.common.quick {
-        (args.relax.min(5.0), args.measure.min(20.0))
-    } else {
-        (args.relax, args.measure)
-    };
-    let total = args
-        .collisions
-        .unwrap_or_else(|| state.collisions_in(measure * tau));
-    Plan {
-        relax: state.collisions_in(relax * tau),
-        blocks: args.blocks,
-        per_block: total.div_ceil(args.blocks as u64).max(1),
-    }
+    args.schedule
+        .plan(state, args.common.quick.then_some((5.0, 20.0)))
 }
 
 /// The states a sweep visits.
@@ -116,7 +105,7 @@ pub(crate) fn sweep_states(
                         return Err(InputError::range("values", x, "whole numbers of disks ≥ 2"));
                     }
                     State {
-                        n: x as usize,
+                        n: DiskCount::new(x as usize)?,
                         ..base
                     }
                 }

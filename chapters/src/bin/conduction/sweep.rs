@@ -37,7 +37,7 @@ pub(crate) fn sweep_row(o: &Outcome) -> Vec<f64> {
         o.get(|m| m.ratio_bulk),
     );
     vec![
-        o.state.n as f64,
+        o.state.n.get() as f64,
         o.state.density.get(),
         o.state.fr,
         o.state.ct,

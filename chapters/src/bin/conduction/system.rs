@@ -15,7 +15,7 @@ pub(crate) enum Floors {
 /// One macroscopic state: what the user controls.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub(crate) struct State {
-    pub(crate) n: usize,
+    pub(crate) n: DiskCount,
     pub(crate) density: AreaDensity,
     pub(crate) fr: f64,
     pub(crate) ct: f64,
@@ -51,7 +51,7 @@ impl State {
         }
     }
     pub(crate) fn check(&self) -> Result<(), InputError> {
-        if !(2..=1_000_000).contains(&self.n) {
+        if !(2..=1_000_000).contains(&self.n.get()) {
             return Err(InputError::range("n", self.n, "2 … 1000000"));
         }
         if self.density.get() > 0.6 {
@@ -72,7 +72,7 @@ impl State {
 }
 
 impl SquareGas for State {
-    fn n(&self) -> usize {
+    fn n(&self) -> DiskCount {
         self.n
     }
     fn density(&self) -> AreaDensity {
@@ -81,14 +81,6 @@ impl SquareGas for State {
     fn mean_temperature(&self) -> f64 {
         0.5 * (T_BOTTOM + self.t_top())
     }
-}
-
-/// How long to run, in collisions.
-#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
-pub(crate) struct Plan {
-    pub(crate) relax: u64,
-    pub(crate) blocks: usize,
-    pub(crate) per_block: u64,
 }
 
 /// What one initial condition produced.

@@ -21,9 +21,9 @@ use chapters::output::{Headline, Summary, read_summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use chapters::stationary::{SquareGas, measure_block};
 use clap::Parser;
-use engine::AreaDensity;
 use engine::mesh::{Block, Mesh};
 use engine::stats::{line_fit, mean_stderr};
+use engine::{AreaDensity, DiskCount};
 use engine::{Gravity, InputError, Scene, Simulation, Vec2, Wall, Walls, init, theory};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
@@ -47,8 +47,8 @@ use system::*;
 )]
 struct Args {
     /// Number of disks.
-    #[arg(long, default_value_t = 1600)]
-    n: usize,
+    #[arg(long, default_value = "1600")]
+    n: DiskCount,
     /// Mean area density ρ_A = πNσ²/(4L²).
     #[arg(long, default_value = "0.25")]
     density: AreaDensity,
@@ -98,7 +98,7 @@ impl Args {
     /// The state the flags describe (a reduced N with --quick), at the first Ra.
     fn base(&self) -> State {
         State {
-            n: self.common.reduced(self.n, 400),
+            n: self.common.reduced(self.n, self.n.at_most(400)),
             density: self.density,
             ra: self.ra.first().copied().unwrap_or(default_ras(self)[0]),
             fr: self.fr,

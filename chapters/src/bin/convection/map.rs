@@ -89,8 +89,9 @@ pub(crate) fn write_map(
     let fr_max = rows.iter().map(|r| r[1]).fold(0.0, f64::max);
     let fr_min = rows.iter().map(|r| r[1]).fold(f64::INFINITY, f64::min);
     // Ra reachable with T_t ≥ 0.05 T_b: Ra < N Fr J (0.95/0.525)²
-    let reach =
-        |fr: f64| base.n as f64 * fr * j_factor(base.density.get()) * (0.95f64 / 0.525).powi(2);
+    let reach = |fr: f64| {
+        base.n.get() as f64 * fr * j_factor(base.density.get()) * (0.95f64 / 0.525).powi(2)
+    };
     Chart {
         title: format!(
             "Convection in the (Ra, Fr) plane, N = {}, ρ_A = {}",
@@ -132,7 +133,7 @@ pub(crate) fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::er
         };
         let inputs = &s["inputs"];
         let state = State {
-            n: num(&inputs["n"], "inputs.n") as usize,
+            n: DiskCount::new(num(&inputs["n"], "inputs.n") as usize)?,
             density: AreaDensity::new(num(&inputs["density"], "inputs.density"))?,
             fr: num(&inputs["fr"], "inputs.fr"),
             ra: 0.0,

@@ -34,7 +34,7 @@ pub(crate) const SIDE_PROFILE_SAMPLES: usize = 64;
 /// One state: N, ρ_A, Ra and Fr, and what they fix.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub(crate) struct State {
-    pub(crate) n: usize,
+    pub(crate) n: DiskCount,
     pub(crate) density: AreaDensity,
     pub(crate) ra: f64,
     pub(crate) fr: f64,
@@ -45,14 +45,14 @@ pub(crate) struct State {
 impl State {
     /// ΔT from Ra (eq 95 with T = T_b − ΔT/2): x = ΔT/T = √(Ra/(N Fr J)), ΔT = x T_b/(1 + x/2).
     pub(crate) fn delta_t(&self) -> f64 {
-        let x = (self.ra / (self.n as f64 * self.fr * j_factor(self.density.get()))).sqrt();
+        let x = (self.ra / (self.n.get() as f64 * self.fr * j_factor(self.density.get()))).sqrt();
         T_BOTTOM * x / (1.0 + 0.5 * x)
     }
     pub(crate) fn g(&self) -> f64 {
         self.fr * self.delta_t() / self.side()
     }
     pub(crate) fn check(&self) -> Result<(), InputError> {
-        if !(16..=200_000).contains(&self.n) {
+        if !(16..=200_000).contains(&self.n.get()) {
             return Err(InputError::range("n", self.n, "16 … 200000"));
         }
         if self.density.get() > 0.5 {
@@ -66,7 +66,7 @@ impl State {
         }
         let dt = self.delta_t();
         if dt >= 0.95 * T_BOTTOM {
-            let max = self.n as f64
+            let max = self.n.get() as f64
                 * self.fr
                 * j_factor(self.density.get())
                 * (0.95f64 / (1.0 - 0.475)).powi(2);
@@ -84,7 +84,7 @@ impl State {
 }
 
 impl SquareGas for State {
-    fn n(&self) -> usize {
+    fn n(&self) -> DiskCount {
         self.n
     }
     fn density(&self) -> AreaDensity {
@@ -162,8 +162,8 @@ impl Run {
 }
 
 /// Samples per cycle of the circulation: about one per collision per disk.
-pub(crate) fn sample_every(n: usize, cycle: u64) -> u64 {
-    (n as u64 / 2).clamp(1, cycle)
+pub(crate) fn sample_every(n: DiskCount, cycle: u64) -> u64 {
+    (n.get() as u64 / 2).clamp(1, cycle)
 }
 
 impl Run {

@@ -19,12 +19,12 @@ use chapters::exit_on_input_error;
 use chapters::fields::write_profile;
 use chapters::output::{Headline, Summary, read_summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::stationary::{MeshRun, SquareGas, Stage, check_schedule, over};
+use chapters::stationary::{MeshRun, Plan, Schedule, SquareGas, Stage, over};
 use clap::Parser;
-use engine::AreaDensity;
 use engine::Fields;
 use engine::grad_couette::{self as grad, TemperatureProfile};
 use engine::mesh::Block;
+use engine::{AreaDensity, DiskCount};
 use engine::{Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
@@ -48,7 +48,7 @@ use system::*;
 struct Args {
     /// Number of disks; several, comma-separated, run each (the first is the main system).
     #[arg(long, value_delimiter = ',', default_value = "7680")]
-    n: Vec<usize>,
+    n: Vec<DiskCount>,
     /// Area density ρ_A.
     #[arg(long, default_value = "0.01")]
     density: AreaDensity,
@@ -66,21 +66,8 @@ struct Args {
     /// per cell].
     #[arg(long)]
     mesh: Option<usize>,
-    /// Relaxation, in thermal relaxation times τ = L²/(π²κ) at T₀.
-    #[arg(long, default_value_t = 20.0)]
-    relax: f64,
-    /// Measurement per initial condition, in τ.
-    #[arg(long, default_value_t = 200.0)]
-    measure: f64,
-    /// Collisions measured per initial condition (overrides --measure).
-    #[arg(long)]
-    collisions: Option<u64>,
-    /// Independent initial conditions per state (run in parallel).
-    #[arg(long, default_value_t = 2)]
-    runs: usize,
-    /// Blocks per initial condition, for the error bars.
-    #[arg(long, default_value_t = 20)]
-    blocks: usize,
+    #[command(flatten)]
+    schedule: Schedule,
     /// Merge the output folders of single runs into sweep.csv and the ξ(γ) chart instead of
     /// running (comma separated; the workflow in workflows/couette-sweep does this).
     #[arg(long, value_delimiter = ',', num_args = 1..)]
@@ -100,13 +87,13 @@ impl Study for Args {
         "sweep",
         "same_strain",
         "mesh",
-        "relax",
-        "measure",
-        "collisions",
-        "runs",
-        "blocks",
-        "seed",
-        "quick",
+        "Schedule",
+    ];
+    const DEFAULTS: &'static [(&'static str, &'static str)] = &[
+        ("relax", "20"),
+        ("measure", "200"),
+        ("runs", "2"),
+        ("blocks", "20"),
     ];
     fn check(&self) -> Result<(), InputError> {
         if !self.merge.is_empty() {
@@ -115,13 +102,7 @@ impl Study for Args {
         if self.n.is_empty() || self.n.len() > 8 {
             return Err(InputError::range("n", self.n.len(), "1 … 8 values"));
         }
-        check_schedule(
-            self.runs,
-            self.blocks,
-            self.relax,
-            self.measure,
-            self.collisions,
-        )
+        self.schedule.check(2)
     }
     fn run(&self, driver: &Driver) -> RunResult {
         if self.merge.is_empty() {
@@ -162,8 +143,8 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
     summary.input("sweep", progress.sweep);
     summary.input("same_strain", progress.same_strain);
     summary.input("mesh", c.mesh);
-    summary.input("relax_tau", args.relax);
-    summary.input("measure_tau", args.measure);
+    summary.input("relax_tau", args.schedule.relax);
+    summary.input("measure_tau", args.schedule.measure);
     summary.input("runs", progress.runs);
     summary.input("blocks", plans[0].blocks);
     summary.input("seed", progress.seed);

@@ -27,7 +27,7 @@ pub(crate) const SWEEP_COLUMNS: [&str; 16] = [
 /// A state's row of `sweep.csv`.
 pub(crate) fn sweep_row(a: &Analysis) -> Vec<f64> {
     vec![
-        a.channel.n as f64,
+        a.channel.n.get() as f64,
         a.channel.v0,
         a.channel.epsilon(),
         a.gamma_bulk.0,

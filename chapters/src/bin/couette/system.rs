@@ -8,7 +8,7 @@ pub(crate) const T0: f64 = 1.0;
 /// One channel: N disks at area density ρ_A between walls at ±v₀.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub(crate) struct Channel {
-    pub(crate) n: usize,
+    pub(crate) n: DiskCount,
     pub(crate) density: AreaDensity,
     pub(crate) v0: f64,
     pub(crate) mesh: usize,
@@ -16,12 +16,12 @@ pub(crate) struct Channel {
 
 impl Channel {
     pub(crate) fn new(
-        n: usize,
+        n: DiskCount,
         density: AreaDensity,
         v0: f64,
         mesh: Option<usize>,
     ) -> Result<Self, InputError> {
-        if !(16..=1_000_000).contains(&n) {
+        if !(16..=1_000_000).contains(&n.get()) {
             return Err(InputError::range("n", n, "16 … 1000000"));
         }
         if density.get() > 0.1 {
@@ -34,10 +34,10 @@ impl Channel {
         if !(v0 > 0.0 && v0 <= 1000.0) {
             return Err(InputError::range("v0", v0, "0 < v₀ ≤ 1000"));
         }
-        let mesh = mesh.unwrap_or(match n {
+        let mesh = mesh.unwrap_or(match n.get() {
             7680 => 20,
             2539 => 23,
-            _ => ((n as f64 / 19.2).sqrt().round() as usize).max(4),
+            n => ((n as f64 / 19.2).sqrt().round() as usize).max(4),
         });
         if !(4..=200).contains(&mesh) {
             return Err(InputError::range("mesh", mesh, "4 … 200 cells per side"));
@@ -51,7 +51,7 @@ impl Channel {
     }
     /// ε = (v₀/2)√(m/(ρ_A T₀ N)) (eq 108): the strain of a uniform shear without slip.
     pub(crate) fn epsilon(&self) -> f64 {
-        0.5 * self.v0 / (self.density.get() * T0 * self.n as f64).sqrt()
+        0.5 * self.v0 / (self.density.get() * T0 * self.n.get() as f64).sqrt()
     }
     pub(crate) fn scene(&self) -> Scene {
         let wall = |velocity| Wall::MovingThermal {
@@ -70,7 +70,7 @@ impl Channel {
             ),
         );
         // algorithm cells holding about one disk each, as in the thermal-slip scene
-        let n = self.n as f64 / (l * l);
+        let n = self.n.get() as f64 / (l * l);
         scene.cell_side = Some((1.0 / n.sqrt()).max(1.0));
         scene
     }
@@ -105,7 +105,7 @@ impl Channel {
 }
 
 impl SquareGas for Channel {
-    fn n(&self) -> usize {
+    fn n(&self) -> DiskCount {
         self.n
     }
     fn density(&self) -> AreaDensity {
@@ -114,14 +114,6 @@ impl SquareGas for Channel {
     fn mean_temperature(&self) -> f64 {
         T0
     }
-}
-
-/// How long a state runs, in collisions.
-#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
-pub(crate) struct Plan {
-    pub(crate) relax: u64,
-    pub(crate) blocks: usize,
-    pub(crate) per_block: u64,
 }
 
 /// The whole computation: the channels, their plans, and the states finished so far. A checkpoint
@@ -154,26 +146,15 @@ impl Stages for Progress {
     }
 }
 
+/// The plan of a channel; a `--quick` run relaxes for at most 2 τ and measures at most 4.
 pub(crate) fn plan_for(channel: &Channel, args: &Args) -> Plan {
-    let tau = channel.tau();
-    let (relax, measure) = if args.common.quick {
-        (args.relax.min(2.0), args.measure.min(4.0))
-    } else {
-        (args.relax, args.measure)
-    };
-    let total = args
-        .collisions
-        .unwrap_or_else(|| channel.collisions_in(measure * tau));
-    Plan {
-        relax: channel.collisions_in(relax * tau),
-        blocks: args.blocks,
-        per_block: total.div_ceil(args.blocks as u64).max(1),
-    }
+    args.schedule
+        .plan(channel, args.common.quick.then_some((2.0, 4.0)))
 }
 
 /// The notes' γ* for N = 7680, v₀ = 1.4 (§7): 0.0669 ± 0.0004.
 pub(crate) fn notes_gamma(c: &Channel) -> Option<f64> {
-    (c.n == 7680 && (c.v0 - 1.4).abs() < 1e-12 && (c.density.get() - 0.01).abs() < 1e-12)
+    (c.n.get() == 7680 && (c.v0 - 1.4).abs() < 1e-12 && (c.density.get() - 0.01).abs() < 1e-12)
         .then_some(0.0669)
 }
 
@@ -186,7 +167,7 @@ pub(crate) fn new_progress(args: &Args) -> Result<Progress, InputError> {
     for &n in &args.n {
         // ε (eq 108) goes as v₀/√N
         let scale = if args.same_strain {
-            (n as f64 / args.n[0] as f64).sqrt()
+            (n.get() as f64 / args.n[0].get() as f64).sqrt()
         } else {
             1.0
         };
@@ -199,7 +180,7 @@ pub(crate) fn new_progress(args: &Args) -> Result<Progress, InputError> {
         channels,
         sweep: args.sweep,
         same_strain: args.same_strain,
-        runs: args.runs,
+        runs: args.schedule.runs,
         seed: args.common.seed,
         done: Vec::new(),
     })

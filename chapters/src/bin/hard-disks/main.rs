@@ -16,8 +16,8 @@ use chapters::plot::{Chart, Figure, Series};
 use clap::Parser;
 use engine::stats::mean_stderr;
 use engine::{
-    AreaDensity, Counters, Free, InputError, Observer, Particle, Simulation, SpeedHistogram, init,
-    theory,
+    AreaDensity, Counters, DiskCount, Free, InputError, Observer, Particle, Simulation,
+    SpeedHistogram, init, theory,
 };
 
 use serde::{Deserialize, Serialize};
@@ -35,8 +35,8 @@ use system::*;
 )]
 struct Args {
     /// Number of disks.
-    #[arg(long, default_value_t = 24_000)]
-    n: usize,
+    #[arg(long, default_value = "24000")]
+    n: DiskCount,
     /// Area density ρ_A = πNσ²/(4L²) (eq 2), 0 < ρ_A < 0.9069.
     #[arg(long, default_value = "0.16")]
     density: AreaDensity,

@@ -5,7 +5,7 @@ use super::*;
 /// Validated parameters of one run.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Params {
-    pub(crate) n: usize,
+    pub(crate) n: DiskCount,
     pub(crate) collisions: u64,
     pub(crate) relax: u64,
     pub(crate) blocks: usize,
@@ -17,10 +17,10 @@ impl Params {
         let (n, default_collisions) = match (args.common.quick, args.sweep) {
             (false, false) => (args.n, 60_000_000),
             (false, true) => (args.n, 4_000_000),
-            (true, false) => (args.n.min(2_000), 1_000_000),
-            (true, true) => (args.n.min(1_000), 200_000),
+            (true, false) => (args.n.at_most(2_000), 1_000_000),
+            (true, true) => (args.n.at_most(1_000), 200_000),
         };
-        if n < 2 {
+        if n.get() < 2 {
             return Err(InputError::range("n", n, "n ≥ 2"));
         }
         if !(2..=10_000).contains(&args.blocks) {
@@ -89,7 +89,7 @@ pub(crate) struct State {
 /// what `--checkpoint` saves and `--resume` continues.
 #[derive(Serialize, Deserialize)]
 pub(crate) struct Run {
-    pub(crate) n: usize,
+    pub(crate) n: DiskCount,
     pub(crate) density: f64,
     pub(crate) seed: u64,
     pub(crate) relax: u64,
@@ -113,7 +113,7 @@ impl Run {
     pub(crate) fn start(density: AreaDensity, p: Params) -> Result<Run, InputError> {
         let (scene, disks) = init::periodic_lattice_gas(p.n, density, p.seed)?;
         let mut sim: Simulation = Simulation::new(&scene, &disks, Free, p.seed)?;
-        sim.run_collisions(p.relax * p.n as u64, &mut ());
+        sim.run_collisions(p.relax * p.n.get() as u64, &mut ());
         Ok(Run {
             n: p.n,
             density: density.get(),
@@ -138,7 +138,7 @@ impl Run {
     pub(crate) fn block(&mut self) {
         let start = Instant::now();
         let sim = &mut self.sim;
-        let n = self.n as f64;
+        let n = self.n.get() as f64;
         let mut m = Measure {
             speeds: SpeedHistogram::new(SPEED_BINS, SPEED_WIDTH),
             speed_time: 0.0,
@@ -166,7 +166,7 @@ impl Run {
     pub(crate) fn finish(self) -> State {
         let counters = self.sim.counters() - self.c0;
         State {
-            n: self.n,
+            n: self.n.get(),
             density: self.density,
             temperature: self.temperature,
             simulated_time: self.sim.time() - self.t_start,

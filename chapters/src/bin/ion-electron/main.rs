@@ -16,8 +16,8 @@ use chapters::exit_on_input_error;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use clap::Parser;
-use engine::AreaDensity;
 use engine::stats::mean_stderr;
+use engine::{AreaDensity, DiskCount};
 use engine::{
     Free, InputError, Observer, PairPotential, Particle, Scene, Simulation, Species, Steps, Vec2,
     init,
@@ -38,8 +38,8 @@ use system::*;
 )]
 struct Args {
     /// Number of disks (half A, half B).
-    #[arg(long, default_value_t = 1024)]
-    n: usize,
+    #[arg(long, default_value = "1024")]
+    n: DiskCount,
     /// Area density ρ_A = πNσ²/(4A).
     #[arg(long, default_value = "0.3")]
     density: AreaDensity,
@@ -68,7 +68,7 @@ struct Args {
 }
 
 fn check(args: &Args) -> Result<(), InputError> {
-    if !(4..=100_000).contains(&args.n) || !args.n.is_multiple_of(2) {
+    if !(4..=100_000).contains(&args.n.get()) || !args.n.get().is_multiple_of(2) {
         return Err(InputError::range("n", args.n, "an even number 4 … 100000"));
     }
     if args.temperatures.is_empty() {
@@ -95,7 +95,7 @@ impl Study for Args {
         let args = self;
         let (n, plan) = if args.common.quick {
             (
-                args.n.min(256),
+                args.n.at_most(256),
                 (args.relax.min(20), args.collisions.min(40)),
             )
         } else {
@@ -273,7 +273,7 @@ impl Study for Args {
 
         let total: u64 = runs.iter().flatten().map(|s| s.collisions).sum();
         let mut summary = Summary::default();
-        summary.input("n", n);
+        summary.input("n", n.get());
         summary.input("density", args.density.get());
         summary.input("temperatures", args.temperatures.clone());
         summary.input("relax_collisions_per_particle", plan.0);
@@ -363,7 +363,7 @@ mod tests {
 
     #[test]
     fn the_gas_of_the_first_stage_has_neither_order() {
-        let sim = exit_on_input_error(build(1024, 0.3, 1));
+        let sim = exit_on_input_error(build(DiskCount::new(1024).unwrap(), 0.3, 1));
         let mut sim = sim;
         sim.run_collisions(20 * 1024, &mut ());
         let (_, psi6, psi4) = structure(&sim);

@@ -34,7 +34,7 @@ pub(crate) struct Stage {
     pub(crate) seconds: f64,
 }
 
-pub(crate) fn build(n: usize, density: f64, seed: u64) -> Result<Simulation, InputError> {
+pub(crate) fn build(n: DiskCount, density: f64, seed: u64) -> Result<Simulation, InputError> {
     let (mut scene, mut disks) = init::periodic_lattice_gas(n, AreaDensity::new(density)?, seed)?;
     for (k, d) in disks.iter_mut().enumerate() {
         d.species = k % 2;
@@ -235,7 +235,7 @@ pub(crate) fn cool(
     args: &Args,
     density: f64,
     plan: (u64, u64),
-    n: usize,
+    n: DiskCount,
     bar: &ProgressBar,
 ) -> Vec<Stage> {
     let mut sim = exit_on_input_error(build(n, density, args.common.seed));

@@ -20,10 +20,12 @@ use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::stationary::{MeshRun, SquareGas, Stage, check_schedule, over};
+use chapters::stationary::{MeshRun, Schedule, SquareGas, Stage, over};
 use clap::Parser;
 use engine::mesh::Block;
-use engine::{AreaDensity, Counters, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init};
+use engine::{
+    AreaDensity, Counters, DiskCount, Free, InputError, Scene, Simulation, Vec2, Wall, Walls, init,
+};
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -37,13 +39,15 @@ use system::*;
 
 #[derive(Parser, Debug)]
 #[command(
-    about = "Thermal slip of a dilute gas along walls with a temperature gradient (notes §2.7, Table 5)",
+    about = "Thermal slip of a dilute gas along walls with a temperature gradient (notes §2.7, Table 5). \
+             Each stage relaxes for --relax; --measure and --collisions are those of stage (B), and \
+             (A) measures a fifth of them",
     allow_negative_numbers = true
 )]
 struct Args {
     /// Number of disks.
-    #[arg(long, default_value_t = 1444)]
-    n: usize,
+    #[arg(long, default_value = "1444")]
+    n: DiskCount,
     /// Area density ρ_A = πNσ²/(4L²) [default: π/4 × 0.05, Table 5's n = N/L² = 0.05].
     #[arg(long)]
     density: Option<AreaDensity>,
@@ -53,21 +57,10 @@ struct Args {
     /// Mesh cells per side [default: L/ℓ rounded, cells about a mean free path wide].
     #[arg(long)]
     mesh: Option<usize>,
-    /// Relaxation of each stage, in units of the thermal relaxation time τ = L²/(π²κ).
-    #[arg(long, default_value_t = 10.0)]
-    relax: f64,
-    /// Measurement of stage (B) per initial condition, in units of τ ((A) measures a fifth of it).
-    #[arg(long, default_value_t = 100.0)]
-    measure: f64,
-    /// Collisions measured in (B) per initial condition (overrides --measure).
-    #[arg(long)]
-    collisions: Option<u64>,
-    /// Independent initial conditions per stage (run in parallel).
-    #[arg(long, default_value_t = 2)]
-    runs: usize,
-    /// Blocks per initial condition, for the error bars.
-    #[arg(long, default_value_t = 20)]
-    blocks: usize,
+    // each stage relaxes for --relax; --measure and --collisions are those of (B), and (A)
+    // measures a fifth of them (the about text says so)
+    #[command(flatten)]
+    schedule: Schedule,
     /// The side walls of stage (B): thermal non-slip walls carrying the profile of (A) (the notes'
     /// experiment), or specular walls, which carry no temperature gradient.
     #[arg(long, value_enum, default_value_t = SideWalls::Profiled)]
@@ -84,28 +77,16 @@ struct Args {
 impl Study for Args {
     const NAME: &'static str = "thermal-slip";
     const FIXED_BY_CHECKPOINT: &'static [&'static str] = &[
-        "n",
-        "density",
-        "t_top",
-        "sides",
-        "mesh",
-        "relax",
-        "measure",
-        "collisions",
-        "runs",
-        "blocks",
-        "table5",
-        "seed",
-        "quick",
+        "n", "density", "t_top", "sides", "mesh", "table5", "Schedule",
+    ];
+    const DEFAULTS: &'static [(&'static str, &'static str)] = &[
+        ("relax", "10"),
+        ("measure", "100"),
+        ("runs", "2"),
+        ("blocks", "20"),
     ];
     fn check(&self) -> Result<(), InputError> {
-        check_schedule(
-            self.runs,
-            self.blocks,
-            self.relax,
-            self.measure,
-            self.collisions,
-        )
+        self.schedule.check(2)
     }
     fn run(&self, driver: &Driver) -> RunResult {
         study(self, driver)
@@ -140,10 +121,10 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
     summary.input("t_top", args.t_top);
     summary.input("sides", format!("{:?}", args.sides).to_lowercase());
     summary.input("mesh", first.mesh);
-    summary.input("relax_tau", args.relax);
-    summary.input("measure_tau", args.measure);
-    summary.input("runs", args.runs);
-    summary.input("blocks", args.blocks);
+    summary.input("relax_tau", args.schedule.relax);
+    summary.input("measure_tau", args.schedule.measure);
+    summary.input("runs", args.schedule.runs);
+    summary.input("blocks", args.schedule.blocks);
     summary.input("table5", args.table5);
     let total = outcomes
         .iter()
@@ -177,7 +158,7 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
         summary.run(&format!("tau_n{}", o.system.n), o.system.tau());
         let ell = o.system.mean_free_path();
         table.push(vec![
-            o.system.n as f64,
+            o.system.n.get() as f64,
             o.system.number_density(),
             args.t_top,
             ell,

@@ -160,8 +160,8 @@ pub(crate) fn write_system(o: &Outcome, dir: &Path) -> Result<(), Box<dyn std::e
 
 /// Table 5's numbers for the system, |v_z| = 0.015 ± 0.002 and |q/8p| = 0.016 ± 0.003 (N = 1444), and
 /// 0.014 ± 0.003, 0.020 ± 0.001 (N = 8100).
-pub(crate) fn notes_row(n: usize) -> Option<(f64, f64)> {
-    match n {
+pub(crate) fn notes_row(n: DiskCount) -> Option<(f64, f64)> {
+    match n.get() {
         1444 => Some((0.015, 0.016)),
         8100 => Some((0.014, 0.020)),
         _ => None,

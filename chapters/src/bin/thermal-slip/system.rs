@@ -17,7 +17,7 @@ pub(crate) enum SideWalls {
 /// One system of Table 5.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub(crate) struct System {
-    pub(crate) n: usize,
+    pub(crate) n: DiskCount,
     pub(crate) density: AreaDensity,
     pub(crate) t_top: f64,
     pub(crate) mesh: usize,
@@ -27,13 +27,13 @@ pub(crate) struct System {
 
 impl System {
     pub(crate) fn new(
-        n: usize,
+        n: DiskCount,
         density: AreaDensity,
         t_top: f64,
         mesh: Option<usize>,
         sides: SideWalls,
     ) -> Result<Self, InputError> {
-        if !(16..=1_000_000).contains(&n) {
+        if !(16..=1_000_000).contains(&n.get()) {
             return Err(InputError::range("n", n, "16 … 1000000"));
         }
         if density.get() > 0.1 {
@@ -99,7 +99,7 @@ impl System {
 }
 
 impl SquareGas for System {
-    fn n(&self) -> usize {
+    fn n(&self) -> DiskCount {
         self.n
     }
     fn density(&self) -> AreaDensity {
@@ -188,19 +188,15 @@ pub(crate) fn temperature_profile(a: &Stage, rows: usize) -> Vec<f64> {
         .collect()
 }
 
+/// The plan of both stages of a system; a `--quick` run relaxes for at most 5 τ and measures (B)
+/// for at most 25.
 pub(crate) fn plan_for(system: &System, args: &Args) -> Plan {
-    let tau = system.tau();
-    let (relax, measure_b) = if args.common.quick {
-        (args.relax.min(5.0), args.measure.min(25.0))
-    } else {
-        (args.relax, args.measure)
-    };
-    let b_total = args
-        .collisions
-        .unwrap_or_else(|| system.collisions_in(measure_b * tau));
-    let blocks = args.blocks;
+    let (relax, b_total) = args
+        .schedule
+        .collisions(system, args.common.quick.then_some((5.0, 25.0)));
+    let blocks = args.schedule.blocks;
     Plan {
-        relax: system.collisions_in(relax * tau),
+        relax,
         blocks,
         per_block_a: (b_total / 5).div_ceil(blocks as u64).max(1),
         per_block_b: b_total.div_ceil(blocks as u64).max(1),
@@ -216,7 +212,7 @@ pub(crate) fn new_progress(args: &Args) -> Result<Progress, InputError> {
         args.n, density, args.t_top, args.mesh, args.sides,
     )?];
     if args.table5 {
-        let big = if args.common.quick { 900 } else { 8100 };
+        let big = DiskCount::new(if args.common.quick { 900 } else { 8100 })?;
         systems.push(System::new(
             big,
             AreaDensity::new(PI / 4.0 * 0.01)?,
@@ -228,7 +224,7 @@ pub(crate) fn new_progress(args: &Args) -> Result<Progress, InputError> {
     Ok(Progress {
         plans: systems.iter().map(|s| plan_for(s, args)).collect(),
         systems,
-        runs: args.runs,
+        runs: args.schedule.runs,
         seed: args.common.seed,
         done: Vec::new(),
     })
