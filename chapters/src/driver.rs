@@ -168,11 +168,13 @@ impl Driver {
 
     /// Runs a computation in stages to its end: fresh from `fresh`, or from the `--resume`
     /// checkpoint (the stages done, and the runs of the one under way). Each stage's runs advance
-    /// together under [`Driver::advance`], saved with the stages done so far.
+    /// together under [`Driver::advance`], saved with the stages done so far. Returns the
+    /// finished stages and the wall seconds this session took.
     pub fn run_stages<S: Stages>(
         &self,
         fresh: impl FnOnce() -> Result<S, InputError>,
-    ) -> Result<S, Box<dyn std::error::Error>> {
+    ) -> Result<(S, f64), Box<dyn std::error::Error>> {
+        let clock = std::time::Instant::now();
         let session = self.session();
         let (mut stages, mut pending) = match self.resumed::<S, S::Run>() {
             Some((stages, runs)) => (stages, Some(runs)),
@@ -182,7 +184,7 @@ impl Driver {
             let runs = session.run(&stages, runs)?;
             stages.record(runs);
         }
-        Ok(stages)
+        Ok((stages, clock.elapsed().as_secs_f64()))
     }
 
     /// Runs `work` on every point of a sweep, in parallel over the cores, with a bar counting the

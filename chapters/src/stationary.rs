@@ -8,10 +8,12 @@
 //! the book measures it.
 
 use crate::checkpoint::Resumable;
+use crate::driver::Stages;
 use engine::mesh::{Block, Mesh};
 use engine::{
     AreaDensity, DiskCount, EventQueue, Flight, Free, InputError, Simulation, init, theory,
 };
+use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::time::Instant;
@@ -20,40 +22,38 @@ use std::time::Instant;
 /// hold it near a mean temperature: what sets a stationary study's box, its mean free path and its
 /// time scales. A study's state supplies N, ρ_A and the mean temperature; the rest follows.
 pub trait SquareGas {
-    /// The number of disks N.
-    fn n(&self) -> DiskCount;
-    /// The area density ρ_A.
-    fn density(&self) -> AreaDensity;
+    /// The number of disks N and the area density ρ_A.
+    fn gas(&self) -> (DiskCount, AreaDensity);
     /// The temperature at which the time scales are estimated (the mean of the walls').
     fn mean_temperature(&self) -> f64;
 
     /// The side L of the square box that holds N disks at ρ_A.
     fn side(&self) -> f64 {
-        init::square_box_side(self.n(), self.density(), 1.0)
+        let (n, density) = self.gas();
+        init::square_box_side(n, density, 1.0)
     }
     /// The number density n = N/L² = 4ρ_A/π.
     fn number_density(&self) -> f64 {
-        4.0 * self.density().get() / PI
+        4.0 * self.gas().1.get() / PI
     }
     /// Enskog's mean free path ℓ (Table 4) with Henderson's χ (eq 5).
     fn mean_free_path(&self) -> f64 {
-        let rho = self.density().get();
+        let rho = self.gas().1.get();
         theory::mean_free_path(rho, theory::chi_henderson(rho), 1.0)
     }
     /// The slowest thermal relaxation time τ = L²/(π²κ) between walls L apart, κ = k/(n c_p) at
     /// the mean temperature.
     fn tau(&self) -> f64 {
         let l = self.side();
-        l * l
-            / (PI * PI * theory::thermal_diffusivity(self.density().get(), self.mean_temperature()))
+        l * l / (PI * PI * theory::thermal_diffusivity(self.gas().1.get(), self.mean_temperature()))
     }
     /// The disk–disk collisions in a time `time` at the mean state: N ν time/2, with Enskog's
     /// collision frequency ν (Table 4).
     fn collisions_in(&self, time: f64) -> u64 {
-        let rho = self.density().get();
+        let rho = self.gas().1.get();
         let chi = theory::chi_henderson(rho);
         let nu = theory::collision_frequency(rho, chi, 1.0, self.mean_temperature(), 1.0);
-        (0.5 * self.n().get() as f64 * nu * time).ceil() as u64
+        (0.5 * self.gas().0.get() as f64 * nu * time).ceil() as u64
     }
 }
 
@@ -201,6 +201,51 @@ impl Stage {
     }
 }
 
+/// A study's stationary states, measured one stage after another: each stage runs `runs`
+/// independent initial conditions on the mesh and pools them into a [`Stage`]. The study says what
+/// its stages are ([`StagePlan`]); [`Driver::run_stages`](crate::driver::Driver::run_stages) runs
+/// them, saving them with the stages done so far.
+#[derive(Serialize, Deserialize)]
+pub struct MeshStages<P> {
+    /// The study's states and their plans.
+    pub states: P,
+    /// Independent initial conditions per stage.
+    pub runs: usize,
+    /// The seed the stages' seeds derive from.
+    pub seed: u64,
+    /// The stages finished so far.
+    pub done: Vec<Stage>,
+}
+
+/// What a study's stages are.
+pub trait StagePlan {
+    /// The `runs` initial conditions of the stage after `done`, their seeds derived from `seed`;
+    /// `None` once every stage is done.
+    fn next_stage(&self, done: &[Stage], runs: usize, seed: u64) -> Option<Vec<MeshRun>>;
+}
+
+impl<P> MeshStages<P> {
+    /// No stage done yet.
+    pub fn new(states: P, runs: usize, seed: u64) -> Self {
+        MeshStages {
+            states,
+            runs,
+            seed,
+            done: Vec::new(),
+        }
+    }
+}
+
+impl<P: StagePlan + Serialize + DeserializeOwned> Stages for MeshStages<P> {
+    type Run = MeshRun;
+    fn next_runs(&self) -> Option<Vec<MeshRun>> {
+        self.states.next_stage(&self.done, self.runs, self.seed)
+    }
+    fn record(&mut self, runs: Vec<MeshRun>) {
+        self.done.push(Stage::pool(&runs));
+    }
+}
+
 /// How long a stationary study runs, in units of its relaxation time τ: the flags that conduction,
 /// thermal slip and Couette flow share. Each study sets their defaults ([`Study::DEFAULTS`]).
 ///
@@ -280,6 +325,11 @@ impl Schedule {
             per_block: measured.div_ceil(self.blocks as u64).max(1),
         }
     }
+}
+
+/// The independent initial conditions of one state: `runs` of them, seeded `seed`, `seed + 1`, ….
+pub fn replicas<R>(runs: usize, seed: u64, run: impl Fn(u64) -> R) -> Vec<R> {
+    (0..runs as u64).map(|r| run(seed + r)).collect()
 }
 
 /// How long a state runs, in collisions: a relaxation, then `blocks` blocks of `per_block`.

@@ -22,7 +22,7 @@ use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::stationary::{Plan, Schedule, SquareGas, measure_block, over};
+use chapters::stationary::{Plan, Schedule, SquareGas, measure_block, over, replicas};
 use clap::{Parser, ValueEnum};
 use engine::hydrostatics::{Column, Profiles};
 use engine::mesh::{Block, Mesh};

@@ -18,9 +18,9 @@ pub(crate) fn checkpointed_study(
             base
         };
         let plan = plan_for(&state, args);
-        let runs = (0..args.schedule.runs as u64)
-            .map(|k| Initial::new(&state, plan, args.mesh, driver.seed() + k))
-            .collect();
+        let runs = replicas(args.schedule.runs, driver.seed(), |seed| {
+            Initial::new(&state, plan, args.mesh, seed)
+        });
         ((state, plan), runs)
     });
     if let (true, Some(c)) = (resuming, args.schedule.collisions) {

@@ -72,11 +72,8 @@ impl State {
 }
 
 impl SquareGas for State {
-    fn n(&self) -> DiskCount {
-        self.n
-    }
-    fn density(&self) -> AreaDensity {
-        self.density
+    fn gas(&self) -> (DiskCount, AreaDensity) {
+        (self.n, self.density)
     }
     fn mean_temperature(&self) -> f64 {
         0.5 * (T_BOTTOM + self.t_top())

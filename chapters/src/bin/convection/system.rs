@@ -84,11 +84,8 @@ impl State {
 }
 
 impl SquareGas for State {
-    fn n(&self) -> DiskCount {
-        self.n
-    }
-    fn density(&self) -> AreaDensity {
-        self.density
+    fn gas(&self) -> (DiskCount, AreaDensity) {
+        (self.n, self.density)
     }
     fn mean_temperature(&self) -> f64 {
         T_BOTTOM - 0.5 * self.delta_t()

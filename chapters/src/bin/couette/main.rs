@@ -14,12 +14,14 @@
 //! row. `--sweep` adds the notes' v₀ series 0.25 … 128 for the non-linear law ξ(γ) against Newton's.
 
 use chapters::checkpoint;
-use chapters::driver::{self, Common, Driver, RunResult, Stages, Study};
+use chapters::driver::{self, Common, Driver, RunResult, Study};
 use chapters::exit_on_input_error;
 use chapters::fields::write_profile;
 use chapters::output::{Headline, Summary, read_summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::stationary::{MeshRun, Plan, Schedule, SquareGas, Stage, over};
+use chapters::stationary::{
+    MeshRun, MeshStages, Plan, Schedule, SquareGas, Stage, StagePlan, over, replicas,
+};
 use clap::Parser;
 use engine::Fields;
 use engine::grad_couette::{self as grad, TemperatureProfile};
@@ -119,11 +121,10 @@ fn main() {
 
 /// The states, each over its initial conditions, analysed and reported.
 fn study(args: &Args, driver: &Driver) -> RunResult {
-    let clock = Instant::now();
-    let progress = driver.run_stages(|| new_progress(args))?;
-    let wall = clock.elapsed().as_secs_f64();
-    let plans = progress.plans.clone();
+    let (progress, wall) = driver.run_stages(|| new_progress(args))?;
+    let plans = progress.states.plans.clone();
     let analyses: Vec<Analysis> = progress
+        .states
         .channels
         .iter()
         .zip(progress.done)
@@ -135,13 +136,18 @@ fn study(args: &Args, driver: &Driver) -> RunResult {
     summary.input("n", c.n);
     summary.input(
         "all_n",
-        progress.channels.iter().map(|c| c.n).collect::<Vec<_>>(),
+        progress
+            .states
+            .channels
+            .iter()
+            .map(|c| c.n)
+            .collect::<Vec<_>>(),
     );
     summary.input("density", c.density.get());
     summary.input("v0", c.v0);
     summary.input("t0", T0);
-    summary.input("sweep", progress.sweep);
-    summary.input("same_strain", progress.same_strain);
+    summary.input("sweep", progress.states.sweep);
+    summary.input("same_strain", progress.states.same_strain);
     summary.input("mesh", c.mesh);
     summary.input("relax_tau", args.schedule.relax);
     summary.input("measure_tau", args.schedule.measure);

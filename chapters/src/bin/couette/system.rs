@@ -105,44 +105,33 @@ impl Channel {
 }
 
 impl SquareGas for Channel {
-    fn n(&self) -> DiskCount {
-        self.n
-    }
-    fn density(&self) -> AreaDensity {
-        self.density
+    fn gas(&self) -> (DiskCount, AreaDensity) {
+        (self.n, self.density)
     }
     fn mean_temperature(&self) -> f64 {
         T0
     }
 }
 
-/// The whole computation: the channels, their plans, and the states finished so far. A checkpoint
-/// saves it with the current state's runs.
+/// The channels and their plans: the stages of the computation, one channel each. A checkpoint saves
+/// them with the stages done and the current one's runs.
 #[derive(Serialize, Deserialize)]
-pub(crate) struct Progress {
+pub(crate) struct Channels {
     pub(crate) channels: Vec<Channel>,
     pub(crate) sweep: bool,
     pub(crate) same_strain: bool,
     pub(crate) plans: Vec<Plan>,
-    pub(crate) runs: usize,
-    pub(crate) seed: u64,
-    pub(crate) done: Vec<Stage>,
 }
 
-impl Stages for Progress {
-    type Run = MeshRun;
-    fn next_runs(&self) -> Option<Vec<MeshRun>> {
-        let k = self.done.len();
+pub(crate) type Progress = MeshStages<Channels>;
+
+impl StagePlan for Channels {
+    fn next_stage(&self, done: &[Stage], runs: usize, seed: u64) -> Option<Vec<MeshRun>> {
+        let k = done.len();
         let (channel, plan) = (self.channels.get(k)?, self.plans[k]);
-        let seed = self.seed + 1000 * k as u64;
-        Some(
-            (0..self.runs as u64)
-                .map(|r| channel.run(plan, seed + r))
-                .collect(),
-        )
-    }
-    fn record(&mut self, runs: Vec<MeshRun>) {
-        self.done.push(Stage::pool(&runs));
+        Some(replicas(runs, seed + 1000 * k as u64, |s| {
+            channel.run(plan, s)
+        }))
     }
 }
 
@@ -175,13 +164,15 @@ pub(crate) fn new_progress(args: &Args) -> Result<Progress, InputError> {
             channels.push(Channel::new(n, args.density, scale * v0, args.mesh)?);
         }
     }
-    Ok(Progress {
+    let states = Channels {
         plans: channels.iter().map(|c| plan_for(c, args)).collect(),
         channels,
         sweep: args.sweep,
         same_strain: args.same_strain,
-        runs: args.schedule.runs,
-        seed: args.common.seed,
-        done: Vec::new(),
-    })
+    };
+    Ok(MeshStages::new(
+        states,
+        args.schedule.runs,
+        args.common.seed,
+    ))
 }

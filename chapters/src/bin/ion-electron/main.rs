@@ -139,43 +139,8 @@ impl Study for Args {
             &["r", "g_AA", "g_AB", "g_BB"],
             &rows,
         )?;
-        let stage_rows: Vec<Vec<f64>> = runs
-            .iter()
-            .flatten()
-            .map(|s| {
-                vec![
-                    s.density,
-                    s.target,
-                    s.temperature,
-                    s.energy.0,
-                    s.energy.1,
-                    s.diffusion.0,
-                    s.diffusion.1,
-                    s.psi6.0,
-                    s.psi6.1,
-                    s.psi4.0,
-                    s.psi4.1,
-                ]
-            })
-            .collect();
-        write_csv(
-            &args.common.out,
-            "stages.csv",
-            &[
-                "density",
-                "T_target",
-                "T",
-                "U_per_particle",
-                "U_stderr",
-                "diffusion",
-                "diffusion_stderr",
-                "psi6",
-                "psi6_stderr",
-                "psi4",
-                "psi4_stderr",
-            ],
-            &stage_rows,
-        )?;
+        let stage_rows: Vec<Vec<f64>> = runs.iter().flatten().map(Stage::row).collect();
+        write_csv(&args.common.out, "stages.csv", &Stage::COLUMNS, &stage_rows)?;
         let rdf_chart = |s: &Stage| Chart {
             title: format!("k_BT/ε = {:.2} ({})", s.temperature, phase(s)),
             x_label: "r (σ)".into(),

@@ -34,6 +34,36 @@ pub(crate) struct Stage {
     pub(crate) seconds: f64,
 }
 
+impl Stage {
+    /// The columns of `stages.csv`, one row per stage.
+    pub(crate) const COLUMNS: [&'static str; 11] = [
+        "density",
+        "T_target",
+        "T",
+        "U_per_particle",
+        "U_stderr",
+        "diffusion",
+        "diffusion_stderr",
+        "psi6",
+        "psi6_stderr",
+        "psi4",
+        "psi4_stderr",
+    ];
+
+    /// The stage's row of `stages.csv`.
+    pub(crate) fn row(&self) -> Vec<f64> {
+        let pairs = [self.energy, self.diffusion, self.psi6, self.psi4];
+        [self.density, self.target, self.temperature]
+            .into_iter()
+            .chain(
+                pairs
+                    .into_iter()
+                    .flat_map(|(value, stderr)| [value, stderr]),
+            )
+            .collect()
+    }
+}
+
 pub(crate) fn build(n: DiskCount, density: f64, seed: u64) -> Result<Simulation, InputError> {
     let (mut scene, mut disks) = init::periodic_lattice_gas(n, AreaDensity::new(density)?, seed)?;
     for (k, d) in disks.iter_mut().enumerate() {

@@ -15,12 +15,14 @@
 //! error bars are from blocks. `--table5` runs both systems of Table 5.
 
 use chapters::checkpoint;
-use chapters::driver::{self, Common, Driver, RunResult, Stages, Study};
+use chapters::driver::{self, Common, Driver, RunResult, Study};
 use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
-use chapters::stationary::{MeshRun, Schedule, SquareGas, Stage, over};
+use chapters::stationary::{
+    MeshRun, MeshStages, Schedule, SquareGas, Stage, StagePlan, over, replicas,
+};
 use clap::Parser;
 use engine::mesh::Block;
 use engine::{
@@ -99,14 +101,13 @@ fn main() {
 
 /// Both stages of every system, analysed and reported.
 fn study(args: &Args, driver: &Driver) -> RunResult {
-    let clock = Instant::now();
-    let progress = driver.run_stages(|| new_progress(args))?;
-    let wall = clock.elapsed().as_secs_f64();
+    let (progress, wall) = driver.run_stages(|| new_progress(args))?;
     let mut stages = progress.done.into_iter();
     let outcomes: Vec<(Outcome, Plan)> = progress
+        .states
         .systems
         .iter()
-        .zip(&progress.plans)
+        .zip(&progress.states.plans)
         .map(|(&s, &plan)| {
             let (a, b) = (stages.next().expect("[A]"), stages.next().expect("[B]"));
             (Outcome::new(s, a, b), plan)

@@ -99,11 +99,8 @@ impl System {
 }
 
 impl SquareGas for System {
-    fn n(&self) -> DiskCount {
-        self.n
-    }
-    fn density(&self) -> AreaDensity {
-        self.density
+    fn gas(&self) -> (DiskCount, AreaDensity) {
+        (self.n, self.density)
     }
     fn mean_temperature(&self) -> f64 {
         0.5 * (T_BOTTOM + self.t_top)
@@ -151,33 +148,26 @@ pub(crate) fn stage_run(system: &System, sides: Option<&[f64]>, plan: Plan, seed
     )
 }
 
-/// The whole computation: the systems, their plans, and the stages finished so far ((A) then (B)
-/// for each system in turn). A checkpoint saves it with the current stage's runs.
+/// The systems and their plans: the stages of the computation, (A) then (B) for each system in turn.
+/// A checkpoint saves them with the stages done and the current one's runs.
 #[derive(Serialize, Deserialize)]
-pub(crate) struct Progress {
+pub(crate) struct Systems {
     pub(crate) systems: Vec<System>,
     pub(crate) plans: Vec<Plan>,
-    pub(crate) runs: usize,
-    pub(crate) seed: u64,
-    pub(crate) done: Vec<Stage>,
 }
 
-impl Stages for Progress {
-    type Run = MeshRun;
+pub(crate) type Progress = MeshStages<Systems>;
+
+impl StagePlan for Systems {
     /// Stage (A) then (B) for each system in turn; (B)'s side walls carry (A)'s T(z).
-    fn next_runs(&self) -> Option<Vec<MeshRun>> {
-        let k = self.done.len();
+    fn next_stage(&self, done: &[Stage], runs: usize, seed: u64) -> Option<Vec<MeshRun>> {
+        let k = done.len();
         let (system, plan, is_b) = (*self.systems.get(k / 2)?, self.plans[k / 2], k % 2 == 1);
-        let profile = is_b.then(|| temperature_profile(&self.done[k - 1], system.mesh));
-        let seed = self.seed + if is_b { 1000 } else { 0 };
-        Some(
-            (0..self.runs as u64)
-                .map(|r| stage_run(&system, profile.as_deref(), plan, seed + r))
-                .collect(),
-        )
-    }
-    fn record(&mut self, runs: Vec<MeshRun>) {
-        self.done.push(Stage::pool(&runs));
+        let profile = is_b.then(|| temperature_profile(&done[k - 1], system.mesh));
+        let seed = seed + if is_b { 1000 } else { 0 };
+        Some(replicas(runs, seed, |s| {
+            stage_run(&system, profile.as_deref(), plan, s)
+        }))
     }
 }
 
@@ -221,11 +211,13 @@ pub(crate) fn new_progress(args: &Args) -> Result<Progress, InputError> {
             args.sides,
         )?);
     }
-    Ok(Progress {
+    let states = Systems {
         plans: systems.iter().map(|s| plan_for(s, args)).collect(),
         systems,
-        runs: args.schedule.runs,
-        seed: args.common.seed,
-        done: Vec::new(),
-    })
+    };
+    Ok(MeshStages::new(
+        states,
+        args.schedule.runs,
+        args.common.seed,
+    ))
 }
