@@ -8,7 +8,7 @@
 //! the book measures it.
 
 use crate::checkpoint::Resumable;
-use crate::driver::Stages;
+use crate::driver::{Common, Stages};
 use engine::mesh::{Block, Mesh};
 use engine::{
     AreaDensity, DiskCount, EventQueue, Flight, Free, InputError, Simulation, init, theory,
@@ -18,42 +18,99 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::time::Instant;
 
+/// N unit disks (σ = m = k_B = 1) at area density ρ_A: the gas of a stationary study. As flags,
+/// `--n` and `--density`, whose defaults the study sets ([`Study::DEFAULTS`]).
+///
+/// [`Study::DEFAULTS`]: crate::driver::Study::DEFAULTS
+#[derive(clap::Args, Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Gas {
+    /// Number of disks.
+    #[arg(long)]
+    pub n: DiskCount,
+    /// Mean area density ρ̄_A = πNσ²/(4A) over the box.
+    #[arg(long)]
+    pub density: AreaDensity,
+}
+
+impl Gas {
+    /// The gas of a run: a `--quick` run has at most `quick` disks.
+    pub fn reduced(self, common: &Common, quick: usize) -> Gas {
+        Gas {
+            n: common.reduced(self.n, self.n.at_most(quick)),
+            ..self
+        }
+    }
+
+    /// Checks that the study's theory describes the gas: N within `disks`, and ρ_A at most
+    /// `max_density` (`why` says why, in words, or is empty).
+    pub fn check(
+        &self,
+        disks: std::ops::RangeInclusive<usize>,
+        max_density: f64,
+        why: &str,
+    ) -> Result<(), InputError> {
+        if !disks.contains(&self.n.get()) {
+            return Err(InputError::range(
+                "n",
+                self.n,
+                format!("{} … {}", disks.start(), disks.end()),
+            ));
+        }
+        if self.density.get() > max_density {
+            let why = if why.is_empty() {
+                String::new()
+            } else {
+                format!(" ({why})")
+            };
+            return Err(InputError::range(
+                "density",
+                self.density,
+                format!("0 < ρ_A ≤ {max_density}{why}"),
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// A gas of N unit disks (σ = m = k_B = 1) at area density ρ_A in a square box between walls that
 /// hold it near a mean temperature: what sets a stationary study's box, its mean free path and its
 /// time scales. A study's state supplies N, ρ_A and the mean temperature; the rest follows.
 pub trait SquareGas {
     /// The number of disks N and the area density ρ_A.
-    fn gas(&self) -> (DiskCount, AreaDensity);
+    fn gas(&self) -> Gas;
     /// The temperature at which the time scales are estimated (the mean of the walls').
     fn mean_temperature(&self) -> f64;
 
     /// The side L of the square box that holds N disks at ρ_A.
     fn side(&self) -> f64 {
-        let (n, density) = self.gas();
-        init::square_box_side(n, density, 1.0)
+        let gas = self.gas();
+        init::square_box_side(gas.n, gas.density, 1.0)
     }
     /// The number density n = N/L² = 4ρ_A/π.
     fn number_density(&self) -> f64 {
-        4.0 * self.gas().1.get() / PI
+        4.0 * self.gas().density.get() / PI
     }
     /// Enskog's mean free path ℓ (Table 4) with Henderson's χ (eq 5).
     fn mean_free_path(&self) -> f64 {
-        let rho = self.gas().1.get();
+        let rho = self.gas().density.get();
         theory::mean_free_path(rho, theory::chi_henderson(rho), 1.0)
     }
     /// The slowest thermal relaxation time τ = L²/(π²κ) between walls L apart, κ = k/(n c_p) at
     /// the mean temperature.
     fn tau(&self) -> f64 {
         let l = self.side();
-        l * l / (PI * PI * theory::thermal_diffusivity(self.gas().1.get(), self.mean_temperature()))
+        l * l
+            / (PI
+                * PI
+                * theory::thermal_diffusivity(self.gas().density.get(), self.mean_temperature()))
     }
     /// The disk–disk collisions in a time `time` at the mean state: N ν time/2, with Enskog's
     /// collision frequency ν (Table 4).
     fn collisions_in(&self, time: f64) -> u64 {
-        let rho = self.gas().1.get();
+        let rho = self.gas().density.get();
         let chi = theory::chi_henderson(rho);
         let nu = theory::collision_frequency(rho, chi, 1.0, self.mean_temperature(), 1.0);
-        (0.5 * self.gas().0.get() as f64 * nu * time).ceil() as u64
+        (0.5 * self.gas().n.get() as f64 * nu * time).ceil() as u64
     }
 }
 

@@ -198,7 +198,7 @@ impl Outcome {
         let mut column = Column {
             height: l,
             g: self.state.g(),
-            disks_per_width: self.state.n.get() as f64 / l,
+            disks_per_width: self.state.gas.n.get() as f64 / l,
             t_bottom: tb,
             t_top: tt,
         };

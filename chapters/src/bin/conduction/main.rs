@@ -22,7 +22,7 @@ use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::stationary::{Plan, Schedule, SquareGas, measure_block, over, replicas};
+use chapters::stationary::{Gas, Plan, Schedule, SquareGas, measure_block, over, replicas};
 use clap::{Parser, ValueEnum};
 use engine::hydrostatics::{Column, Profiles};
 use engine::mesh::{Block, Mesh};
@@ -58,18 +58,12 @@ enum Sweep {
     N,
 }
 
+/// Heat conduction in a gas of hard disks under gravity: Figs 8–11 of the notes (§4)
 #[derive(Parser, Debug)]
-#[command(
-    about = "Heat conduction in a gas of hard disks under gravity: Figs 8–11 of the notes (§4)",
-    allow_negative_numbers = true
-)]
+#[command(allow_negative_numbers = true)]
 struct Args {
-    /// Number of disks.
-    #[arg(long, default_value = "1521")]
-    n: DiskCount,
-    /// Mean area density ρ̄_A = πNσ²/(4 L_X L_Z).
-    #[arg(long, default_value = "0.2")]
-    density: AreaDensity,
+    #[command(flatten)]
+    gas: Gas,
     /// Froude number Fr = m g L_Z/(k_B ΔT) (eq 94); 0 turns gravity off.
     #[arg(long, default_value_t = 1.56)]
     fr: f64,
@@ -133,8 +127,7 @@ impl Args {
     /// The state the flags describe (a reduced N with --quick).
     fn base(&self) -> State {
         State {
-            n: self.common.reduced(self.n, self.n.at_most(400)),
-            density: self.density,
+            gas: self.gas.reduced(&self.common, 400),
             fr: self.fr,
             ct: self.ct,
             walls: self.walls,
@@ -149,6 +142,8 @@ impl Study for Args {
         "fr_star",
     ];
     const DEFAULTS: &'static [(&'static str, &'static str)] = &[
+        ("n", "1521"),
+        ("density", "0.2"),
         ("relax", "10"),
         ("measure", "30"),
         ("runs", "4"),
@@ -193,7 +188,7 @@ fn sweep_study(sweep: Sweep, args: &Args, driver: &Driver) -> RunResult {
     let mut states = sweep_states(sweep, args.base(), &args.values)?;
     if driver.quick() {
         for s in &mut states {
-            s.n = s.n.at_most(400);
+            s.gas.n = s.gas.n.at_most(400);
         }
     }
     for s in &states {

@@ -86,7 +86,7 @@ pub(crate) fn write_state(o: &Outcome, plan: Plan, args: &Args, driver: &Driver)
     };
     let title = format!(
         "N = {}, mean ρ_A = {}, Fr = {:.3}, C_t = {}",
-        o.state.n, o.state.density, o.state.fr, o.state.ct
+        o.state.gas.n, o.state.gas.density, o.state.fr, o.state.ct
     );
     Panels {
         charts: vec![
@@ -179,7 +179,7 @@ pub(crate) fn write_state(o: &Outcome, plan: Plan, args: &Args, driver: &Driver)
     run_facts(&mut summary, &[o]);
     summary.run("tau", o.state.tau());
     summary.run("collisions_per_tau", o.state.collisions_in(o.state.tau()));
-    let notes_t_diff = 8.0 * o.state.density.get() * o.state.n.get() as f64;
+    let notes_t_diff = 8.0 * o.state.gas.density.get() * o.state.gas.n.get() as f64;
     summary.run("notes_t_diff_collisions_per_disk", notes_t_diff);
     let s = &mut summary;
     s.result(
@@ -287,8 +287,8 @@ pub(crate) fn write_state(o: &Outcome, plan: Plan, args: &Args, driver: &Driver)
     let (kr, dtr) = (o.k_ratio(), o.dt_ratio());
     println!(
         "conduction, N = {}, ρ̄_A = {}, Fr = {:.3}, C_t = {}: {} runs, {} collisions in {:.1} s",
-        o.state.n,
-        o.state.density,
+        o.state.gas.n,
+        o.state.gas.density,
         o.state.fr,
         o.state.ct,
         o.runs.len(),
@@ -328,8 +328,8 @@ pub(crate) fn write_state(o: &Outcome, plan: Plan, args: &Args, driver: &Driver)
 }
 
 pub(crate) fn inputs(s: &mut Summary, args: &Args, state: &State, plan: Plan) {
-    s.input("n", state.n);
-    s.input("density", state.density.get());
+    s.input("n", state.gas.n);
+    s.input("density", state.gas.density.get());
     s.input("fr", state.fr);
     s.input(
         "fr_star_requested",

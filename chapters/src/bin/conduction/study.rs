@@ -96,7 +96,10 @@ pub(crate) fn sweep_states(
             let s = match sweep {
                 Sweep::Ct => State { ct: x, ..base },
                 Sweep::Density => State {
-                    density: AreaDensity::new(x)?,
+                    gas: Gas {
+                        density: AreaDensity::new(x)?,
+                        ..base.gas
+                    },
                     fr: theory::henderson_z(x),
                     ..base
                 },
@@ -105,7 +108,10 @@ pub(crate) fn sweep_states(
                         return Err(InputError::range("values", x, "whole numbers of disks ≥ 2"));
                     }
                     State {
-                        n: DiskCount::new(x as usize)?,
+                        gas: Gas {
+                            n: DiskCount::new(x as usize)?,
+                            ..base.gas
+                        },
                         ..base
                     }
                 }

@@ -37,8 +37,8 @@ pub(crate) fn sweep_row(o: &Outcome) -> Vec<f64> {
         o.get(|m| m.ratio_bulk),
     );
     vec![
-        o.state.n.get() as f64,
-        o.state.density.get(),
+        o.state.gas.n.get() as f64,
+        o.state.gas.density.get(),
         o.state.fr,
         o.state.ct,
         cts.0,

@@ -15,11 +15,9 @@ pub(crate) enum Floors {
 /// One macroscopic state: what the user controls.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub(crate) struct State {
-    pub(crate) n: DiskCount,
-    pub(crate) density: AreaDensity,
+    pub(crate) gas: Gas,
     pub(crate) fr: f64,
     pub(crate) ct: f64,
-    #[serde(default)]
     pub(crate) walls: Floors,
 }
 
@@ -51,16 +49,11 @@ impl State {
         }
     }
     pub(crate) fn check(&self) -> Result<(), InputError> {
-        if !(2..=1_000_000).contains(&self.n.get()) {
-            return Err(InputError::range("n", self.n, "2 … 1000000"));
-        }
-        if self.density.get() > 0.6 {
-            return Err(InputError::range(
-                "density",
-                self.density,
-                "0 < ρ̄_A ≤ 0.6 (a fluid that gravity does not crystallise)",
-            ));
-        }
+        self.gas.check(
+            2..=1_000_000,
+            0.6,
+            "a fluid that gravity does not crystallise",
+        )?;
         if !(self.ct > 0.0 && self.ct < 1.0) {
             return Err(InputError::range("ct", self.ct, "0 < C_t < 1"));
         }
@@ -72,8 +65,8 @@ impl State {
 }
 
 impl SquareGas for State {
-    fn gas(&self) -> (DiskCount, AreaDensity) {
-        (self.n, self.density)
+    fn gas(&self) -> Gas {
+        self.gas
     }
     fn mean_temperature(&self) -> f64 {
         0.5 * (T_BOTTOM + self.t_top())
@@ -97,7 +90,7 @@ pub(crate) fn build<F: Flight>(
     let l = state.side();
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
     let r = init::positions(
-        state.n,
+        state.gas.n,
         [l, l],
         [false, false],
         1.0,

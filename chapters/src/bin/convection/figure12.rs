@@ -65,7 +65,7 @@ pub(crate) fn figure12(runs: &[Run], args: &Args) -> Result<(), Box<dyn std::err
             Chart {
                 title: format!(
                     "C per cycle of {} collisions, N = {}, Fr = {}",
-                    args.cycle, runs[0].state.n, runs[0].state.fr
+                    args.cycle, runs[0].state.gas.n, runs[0].state.fr
                 ),
                 x_label: "cycle".into(),
                 y_label: "C (σ √(k_BT_b/m))".into(),
@@ -179,11 +179,11 @@ pub(crate) fn figure12(runs: &[Run], args: &Args) -> Result<(), Box<dyn std::err
 }
 
 pub(crate) fn inputs(s: &mut Summary, args: &Args, state: &State) {
-    s.input("n", state.n);
-    s.input("density", state.density.get());
+    s.input("n", state.gas.n);
+    s.input("density", state.gas.density.get());
     s.input("fr", state.fr);
     s.input("sides", format!("{:?}", state.sides).to_lowercase());
-    s.input("j", j_factor(state.density.get()));
+    s.input("j", j_factor(state.gas.density.get()));
     s.input("cycle", args.cycle);
     s.input("seed", args.common.seed);
     s.input("quick", args.common.quick);

@@ -19,7 +19,7 @@ use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells};
 use chapters::output::{Headline, Summary, read_summary, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
-use chapters::stationary::{SquareGas, measure_block};
+use chapters::stationary::{Gas, SquareGas, measure_block};
 use clap::Parser;
 use engine::mesh::{Block, Mesh};
 use engine::stats::{line_fit, mean_stderr};
@@ -40,18 +40,12 @@ use map::*;
 use onset::*;
 use system::*;
 
+/// Rayleigh–Bénard convection of hard disks: circulation, Fig. 12, and the onset Ra_c (notes §5)
 #[derive(Parser, Debug)]
-#[command(
-    about = "Rayleigh–Bénard convection of hard disks: circulation, Fig. 12, and the onset Ra_c (notes §5)",
-    allow_negative_numbers = true
-)]
+#[command(allow_negative_numbers = true)]
 struct Args {
-    /// Number of disks.
-    #[arg(long, default_value = "1600")]
-    n: DiskCount,
-    /// Mean area density ρ_A = πNσ²/(4L²).
-    #[arg(long, default_value = "0.25")]
-    density: AreaDensity,
+    #[command(flatten)]
+    gas: Gas,
     /// Rayleigh numbers of the runs (eq 95), comma separated [default: 1700 and 1250, a convective
     /// and a marginal case for Fig. 12].
     #[arg(long, value_delimiter = ',')]
@@ -98,8 +92,7 @@ impl Args {
     /// The state the flags describe (a reduced N with --quick), at the first Ra.
     fn base(&self) -> State {
         State {
-            n: self.common.reduced(self.n, self.n.at_most(400)),
-            density: self.density,
+            gas: self.gas.reduced(&self.common, 400),
             ra: self.ra.first().copied().unwrap_or(default_ras(self)[0]),
             fr: self.fr,
             sides: self.sides,
@@ -123,6 +116,7 @@ impl Study for Args {
         "seed",
         "quick",
     ];
+    const DEFAULTS: &'static [(&'static str, &'static str)] = &[("n", "1600"), ("density", "0.25")];
     fn check(&self) -> Result<(), InputError> {
         if !self.merge.is_empty() {
             return Ok(());
@@ -160,10 +154,10 @@ impl Study for Args {
                 if !self.onset && !self.map {
                     println!(
                         "convection, N = {}, ρ_A = {}, Fr = {}: J = {:.4}, relaxation τ = {:.0}",
-                        b.n,
-                        b.density,
+                        b.gas.n,
+                        b.gas.density,
                         b.fr,
-                        j_factor(b.density.get()),
+                        j_factor(b.gas.density.get()),
                         b.tau()
                     );
                 }

@@ -45,8 +45,8 @@ pub(crate) fn map(
     let path = summary.write(&args.common.out)?;
     println!(
         "convection map, N = {}, ρ_A = {}: {} states in {wall:.0} s",
-        c.base.n,
-        c.base.density,
+        c.base.gas.n,
+        c.base.gas.density,
         rows.len()
     );
     for r in &rows {
@@ -90,12 +90,12 @@ pub(crate) fn write_map(
     let fr_min = rows.iter().map(|r| r[1]).fold(f64::INFINITY, f64::min);
     // Ra reachable with T_t ≥ 0.05 T_b: Ra < N Fr J (0.95/0.525)²
     let reach = |fr: f64| {
-        base.n.get() as f64 * fr * j_factor(base.density.get()) * (0.95f64 / 0.525).powi(2)
+        base.gas.n.get() as f64 * fr * j_factor(base.gas.density.get()) * (0.95f64 / 0.525).powi(2)
     };
     Chart {
         title: format!(
             "Convection in the (Ra, Fr) plane, N = {}, ρ_A = {}",
-            base.n, base.density
+            base.gas.n, base.gas.density
         ),
         x_label: "Ra (eq 95)".into(),
         y_label: "Fr (eq 94)".into(),
@@ -133,8 +133,10 @@ pub(crate) fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::er
         };
         let inputs = &s["inputs"];
         let state = State {
-            n: DiskCount::new(num(&inputs["n"], "inputs.n") as usize)?,
-            density: AreaDensity::new(num(&inputs["density"], "inputs.density"))?,
+            gas: Gas {
+                n: DiskCount::new(num(&inputs["n"], "inputs.n") as usize)?,
+                density: AreaDensity::new(num(&inputs["density"], "inputs.density"))?,
+            },
             fr: num(&inputs["fr"], "inputs.fr"),
             ra: 0.0,
             sides: match inputs["sides"].as_str() {
@@ -142,9 +144,7 @@ pub(crate) fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::er
                 _ => Sides::Specular,
             },
         };
-        if base
-            .is_some_and(|b| b.n != state.n || b.density != state.density || b.sides != state.sides)
-        {
+        if base.is_some_and(|b| b.gas != state.gas || b.sides != state.sides) {
             exit_on_input_error::<(), _>(Err(InputError::Contradiction(format!(
                 "merge: {} has another N, ρ_A or side walls than the first folder",
                 dir.display()
@@ -187,8 +187,8 @@ pub(crate) fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::er
         let (per_ra, (rc, rc_err)) = onset_tables(&base, &runs, &args.common.out)?;
         let mut summary = Summary::default();
         summary.input("merged_runs", dirs.len());
-        summary.input("n", base.n);
-        summary.input("density", base.density.get());
+        summary.input("n", base.gas.n);
+        summary.input("density", base.gas.density.get());
         summary.input("fr", base.fr);
         summary.run(
             "note",
@@ -219,8 +219,8 @@ pub(crate) fn merge(dirs: &[PathBuf], args: &Args) -> Result<(), Box<dyn std::er
     write_map(&base, &rows, &args.common.out)?;
     let mut summary = Summary::default();
     summary.input("merged_runs", dirs.len());
-    summary.input("n", base.n);
-    summary.input("density", base.density.get());
+    summary.input("n", base.gas.n);
+    summary.input("density", base.gas.density.get());
     summary.run(
         "note",
         "merged from single runs; their costs are in their own summaries",

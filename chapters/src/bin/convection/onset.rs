@@ -92,8 +92,8 @@ pub(crate) fn onset(
     println!(
         "convection onset at Fr = {}, N = {}, ρ_A = {}: {} runs, {} collisions in {:.0} s on {} threads",
         base.fr,
-        base.n,
-        base.density,
+        base.gas.n,
+        base.gas.density,
         runs.len(),
         runs.iter().map(Run::collisions).sum::<u64>(),
         wall,
@@ -205,7 +205,7 @@ pub(crate) fn onset_tables(
             Chart {
                 title: format!(
                     "Onset at Fr = {}: ⟨C²⟩ against Ra (N = {}, ρ_A = {})",
-                    base.fr, base.n, base.density
+                    base.fr, base.gas.n, base.gas.density
                 ),
                 x_label: "Ra (eq 95)".into(),
                 y_label: "⟨C²⟩".into(),

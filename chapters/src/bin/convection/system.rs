@@ -34,30 +34,24 @@ pub(crate) const SIDE_PROFILE_SAMPLES: usize = 64;
 /// One state: N, ρ_A, Ra and Fr, and what they fix.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub(crate) struct State {
-    pub(crate) n: DiskCount,
-    pub(crate) density: AreaDensity,
+    pub(crate) gas: Gas,
     pub(crate) ra: f64,
     pub(crate) fr: f64,
-    #[serde(default)]
     pub(crate) sides: Sides,
 }
 
 impl State {
     /// ΔT from Ra (eq 95 with T = T_b − ΔT/2): x = ΔT/T = √(Ra/(N Fr J)), ΔT = x T_b/(1 + x/2).
     pub(crate) fn delta_t(&self) -> f64 {
-        let x = (self.ra / (self.n.get() as f64 * self.fr * j_factor(self.density.get()))).sqrt();
+        let x = (self.ra / (self.gas.n.get() as f64 * self.fr * j_factor(self.gas.density.get())))
+            .sqrt();
         T_BOTTOM * x / (1.0 + 0.5 * x)
     }
     pub(crate) fn g(&self) -> f64 {
         self.fr * self.delta_t() / self.side()
     }
     pub(crate) fn check(&self) -> Result<(), InputError> {
-        if !(16..=200_000).contains(&self.n.get()) {
-            return Err(InputError::range("n", self.n, "16 … 200000"));
-        }
-        if self.density.get() > 0.5 {
-            return Err(InputError::range("density", self.density, "0 < ρ_A ≤ 0.5"));
-        }
+        self.gas.check(16..=200_000, 0.5, "")?;
         if !(self.fr > 0.0 && self.fr <= 10.0) {
             return Err(InputError::range("fr", self.fr, "0 < Fr ≤ 10"));
         }
@@ -66,16 +60,16 @@ impl State {
         }
         let dt = self.delta_t();
         if dt >= 0.95 * T_BOTTOM {
-            let max = self.n.get() as f64
+            let max = self.gas.n.get() as f64
                 * self.fr
-                * j_factor(self.density.get())
+                * j_factor(self.gas.density.get())
                 * (0.95f64 / (1.0 - 0.475)).powi(2);
             return Err(InputError::range(
                 "ra",
                 self.ra,
                 format!(
                     "< {max:.0} for N = {}, Fr = {} (T_t = T_b − ΔT must stay above 0.05 T_b)",
-                    self.n, self.fr
+                    self.gas.n, self.fr
                 ),
             ));
         }
@@ -84,8 +78,8 @@ impl State {
 }
 
 impl SquareGas for State {
-    fn gas(&self) -> (DiskCount, AreaDensity) {
-        (self.n, self.density)
+    fn gas(&self) -> Gas {
+        self.gas
     }
     fn mean_temperature(&self) -> f64 {
         T_BOTTOM - 0.5 * self.delta_t()
@@ -169,7 +163,7 @@ impl Run {
         let l = state.side();
         let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
         let r = exit_on_input_error(init::positions(
-            state.n,
+            state.gas.n,
             [l, l],
             [false, false],
             1.0,
@@ -239,7 +233,7 @@ impl Resumable for Run {
             0
         };
         // the cycles as they run: each of ⌈collisions/cycle⌉ samples C every `every` collisions
-        let every = sample_every(self.state.n, plan.cycle);
+        let every = sample_every(self.state.gas.n, plan.cycle);
         let cycles = plan.collisions.div_ceil(plan.cycle) * (plan.cycle / every) * every;
         let done = self.sim.counters().collisions;
         (done, (plan.relax + cycles + fields).max(done))
@@ -255,7 +249,7 @@ impl Resumable for Run {
             self.relaxed += chunk;
             self.c0 = sim.counters().collisions;
         } else if self.cycles.len() < cycles {
-            let every = sample_every(self.state.n, plan.cycle);
+            let every = sample_every(self.state.gas.n, plan.cycle);
             let (mut sum, mut k) = (0.0, 0);
             for _ in 0..plan.cycle / every {
                 sim.run_collisions(every, &mut ());

@@ -20,7 +20,7 @@ use chapters::fields::write_profile;
 use chapters::output::{Headline, Summary, read_summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Series};
 use chapters::stationary::{
-    MeshRun, MeshStages, Plan, Schedule, SquareGas, Stage, StagePlan, over, replicas,
+    Gas, MeshRun, MeshStages, Plan, Schedule, SquareGas, Stage, StagePlan, over, replicas,
 };
 use clap::Parser;
 use engine::Fields;

@@ -21,16 +21,11 @@ impl Channel {
         v0: f64,
         mesh: Option<usize>,
     ) -> Result<Self, InputError> {
-        if !(16..=1_000_000).contains(&n.get()) {
-            return Err(InputError::range("n", n, "16 … 1000000"));
-        }
-        if density.get() > 0.1 {
-            return Err(InputError::range(
-                "density",
-                density,
-                "0 < ρ_A ≤ 0.1 (a dilute gas, where Grad's theory applies)",
-            ));
-        }
+        Gas { n, density }.check(
+            16..=1_000_000,
+            0.1,
+            "a dilute gas, where Grad's theory applies",
+        )?;
         if !(v0 > 0.0 && v0 <= 1000.0) {
             return Err(InputError::range("v0", v0, "0 < v₀ ≤ 1000"));
         }
@@ -105,8 +100,11 @@ impl Channel {
 }
 
 impl SquareGas for Channel {
-    fn gas(&self) -> (DiskCount, AreaDensity) {
-        (self.n, self.density)
+    fn gas(&self) -> Gas {
+        Gas {
+            n: self.n,
+            density: self.density,
+        }
     }
     fn mean_temperature(&self) -> f64 {
         T0

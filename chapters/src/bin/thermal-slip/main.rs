@@ -21,7 +21,7 @@ use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
 use chapters::stationary::{
-    MeshRun, MeshStages, Schedule, SquareGas, Stage, StagePlan, over, replicas,
+    Gas, MeshRun, MeshStages, Schedule, SquareGas, Stage, StagePlan, over, replicas,
 };
 use clap::Parser;
 use engine::mesh::Block;

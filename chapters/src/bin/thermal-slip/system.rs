@@ -21,7 +21,6 @@ pub(crate) struct System {
     pub(crate) density: AreaDensity,
     pub(crate) t_top: f64,
     pub(crate) mesh: usize,
-    #[serde(default)]
     pub(crate) sides: SideWalls,
 }
 
@@ -33,16 +32,7 @@ impl System {
         mesh: Option<usize>,
         sides: SideWalls,
     ) -> Result<Self, InputError> {
-        if !(16..=1_000_000).contains(&n.get()) {
-            return Err(InputError::range("n", n, "16 … 1000000"));
-        }
-        if density.get() > 0.1 {
-            return Err(InputError::range(
-                "density",
-                density,
-                "0 < ρ_A ≤ 0.1 (a dilute gas, where eq 58 applies)",
-            ));
-        }
+        Gas { n, density }.check(16..=1_000_000, 0.1, "a dilute gas, where eq 58 applies")?;
         if !(t_top > 0.0 && t_top < T_BOTTOM) {
             return Err(InputError::range("t-top", t_top, "0 < T_t/T_b < 1"));
         }
@@ -99,8 +89,11 @@ impl System {
 }
 
 impl SquareGas for System {
-    fn gas(&self) -> (DiskCount, AreaDensity) {
-        (self.n, self.density)
+    fn gas(&self) -> Gas {
+        Gas {
+            n: self.n,
+            density: self.density,
+        }
     }
     fn mean_temperature(&self) -> f64 {
         0.5 * (T_BOTTOM + self.t_top)
