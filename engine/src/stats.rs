@@ -19,6 +19,28 @@ pub fn mean_stderr(values: &[f64]) -> (f64, Option<f64>) {
     (mean, Some((var / n).sqrt()))
 }
 
+/// What χ²/dof is expected to be when each of `terms` residuals is divided by an error bar from
+/// `blocks` block means, and the model is right: each term ((mean − truth)/stderr)² is Student's t²
+/// with ν = blocks − 1 degrees of freedom, of mean ν/(ν − 2) and variance
+/// 2ν²(ν − 1)/((ν − 2)²(ν − 4)). Returns the mean and the spread of the average of `terms`
+/// independent terms (the spread is infinite below 6 blocks, the mean below 4). With exact error
+/// bars it would be 1 ± √(2/terms); with 20 blocks it is 1.118 ± 1.73/√terms.
+///
+/// ```
+/// let (m, s) = engine::stats::block_chi2_expected(20, 100);
+/// assert!((m - 19.0 / 17.0).abs() < 1e-12 && (s - 0.173).abs() < 1e-3);
+/// ```
+pub fn block_chi2_expected(blocks: usize, terms: usize) -> (f64, f64) {
+    let nu = blocks as f64 - 1.0;
+    let mean = if nu > 2.0 { nu / (nu - 2.0) } else { f64::INFINITY };
+    let variance = if nu > 4.0 {
+        2.0 * nu * nu * (nu - 1.0) / ((nu - 2.0).powi(2) * (nu - 4.0))
+    } else {
+        f64::INFINITY
+    };
+    (mean, (variance / terms as f64).sqrt())
+}
+
 /// A straight line y = intercept + slope·x fitted by weighted least squares, and its χ².
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Line {
@@ -53,5 +75,42 @@ pub fn line_fit(points: &[(f64, f64, f64)]) -> Line {
         slope,
         intercept,
         chi2,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, StandardNormal};
+
+    #[test]
+    fn block_error_bars_make_the_chi2_of_the_right_law_student_like() {
+        // 400 histograms of 100 bins, each bin's mean and error bar from 20 blocks of unit
+        // Gaussian noise about the truth, 0
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(5);
+        let (blocks, bins, trials) = (20, 100, 400);
+        let per_trial: Vec<f64> = (0..trials)
+            .map(|_| {
+                (0..bins)
+                    .map(|_| {
+                        let x: Vec<f64> =
+                            (0..blocks).map(|_| StandardNormal.sample(&mut rng)).collect();
+                        let (m, e) = mean_stderr(&x);
+                        (m / e.unwrap()).powi(2)
+                    })
+                    .sum::<f64>()
+                    / bins as f64
+            })
+            .collect();
+        let (mean, stderr) = mean_stderr(&per_trial);
+        let (expected, spread) = block_chi2_expected(blocks, bins);
+        // the mean over trials: 1.118 within 4 of its error bars (spread/√trials = 0.009)
+        assert!((mean - expected).abs() < 4.0 * spread / (trials as f64).sqrt(), "{mean}");
+        // the naive 1 ± √(2/bins) is rejected: 1 lies 13 error bars below
+        assert!((mean - 1.0) / stderr.unwrap() > 8.0, "{mean} ± {stderr:?}");
+        // and the spread of one trial is the Student one, not √(2/bins) = 0.14
+        let sd = stderr.unwrap() * (trials as f64).sqrt();
+        assert!((sd / spread - 1.0).abs() < 0.2, "spread {sd} against {spread}");
     }
 }

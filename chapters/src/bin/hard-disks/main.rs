@@ -14,7 +14,7 @@ use chapters::driver::{self, Common, Driver, RunResult, Study};
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
 use clap::Parser;
-use engine::stats::mean_stderr;
+use engine::stats::{self, mean_stderr};
 use engine::{
     AreaDensity, Counters, DiskCount, Free, InputError, Observer, Particle, Simulation,
     SpeedHistogram, init, theory,

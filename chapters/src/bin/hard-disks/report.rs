@@ -123,12 +123,17 @@ pub(crate) fn single(args: &Args, driver: &Driver, p: Params) -> RunResult {
         ],
     };
     chart.write(driver.out(), "speeds")?;
+    // the error bars come from the blocks, so each term is Student's t², not χ²₁
+    let (expected, spread) = stats::block_chi2_expected(s.speed_density.len(), dof);
     summary.result(
         "speed_chi2_per_dof",
         Headline::measured(
-            (chi2 / dof as f64, (2.0 / dof as f64).sqrt()),
-            Some(1.0),
-            &format!("χ²/dof of the histogram against 2D Maxwell, {dof} bins, block error bars"),
+            (chi2 / dof as f64, spread),
+            Some(expected),
+            &format!(
+                "χ²/dof of the histogram against 2D Maxwell, {dof} bins, block error bars; \
+                 reference and stderr: what block error bars give for the right law"
+            ),
         ),
     );
     summary.result(
@@ -145,9 +150,8 @@ pub(crate) fn single(args: &Args, driver: &Driver, p: Params) -> RunResult {
     let path = driver.write_summary(&summary)?;
     print_headlines(&s);
     println!(
-        "speed histogram: χ²/dof = {:.3} over {dof} bins (1 ± {:.2} expected)",
+        "speed histogram: χ²/dof = {:.3} over {dof} bins ({expected:.2} ± {spread:.2} expected)",
         chi2 / dof as f64,
-        (2.0 / dof as f64).sqrt()
     );
     println!(
         "wrote {} and speeds.csv, speeds.png, speeds.svg",
