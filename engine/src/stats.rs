@@ -32,7 +32,11 @@ pub fn mean_stderr(values: &[f64]) -> (f64, Option<f64>) {
 /// ```
 pub fn block_chi2_expected(blocks: usize, terms: usize) -> (f64, f64) {
     let nu = blocks as f64 - 1.0;
-    let mean = if nu > 2.0 { nu / (nu - 2.0) } else { f64::INFINITY };
+    let mean = if nu > 2.0 {
+        nu / (nu - 2.0)
+    } else {
+        f64::INFINITY
+    };
     let variance = if nu > 4.0 {
         2.0 * nu * nu * (nu - 1.0) / ((nu - 2.0).powi(2) * (nu - 4.0))
     } else {
@@ -94,8 +98,9 @@ mod tests {
             .map(|_| {
                 (0..bins)
                     .map(|_| {
-                        let x: Vec<f64> =
-                            (0..blocks).map(|_| StandardNormal.sample(&mut rng)).collect();
+                        let x: Vec<f64> = (0..blocks)
+                            .map(|_| StandardNormal.sample(&mut rng))
+                            .collect();
                         let (m, e) = mean_stderr(&x);
                         (m / e.unwrap()).powi(2)
                     })
@@ -106,11 +111,17 @@ mod tests {
         let (mean, stderr) = mean_stderr(&per_trial);
         let (expected, spread) = block_chi2_expected(blocks, bins);
         // the mean over trials: 1.118 within 4 of its error bars (spread/√trials = 0.009)
-        assert!((mean - expected).abs() < 4.0 * spread / (trials as f64).sqrt(), "{mean}");
+        assert!(
+            (mean - expected).abs() < 4.0 * spread / (trials as f64).sqrt(),
+            "{mean}"
+        );
         // the naive 1 ± √(2/bins) is rejected: 1 lies 13 error bars below
         assert!((mean - 1.0) / stderr.unwrap() > 8.0, "{mean} ± {stderr:?}");
         // and the spread of one trial is the Student one, not √(2/bins) = 0.14
         let sd = stderr.unwrap() * (trials as f64).sqrt();
-        assert!((sd / spread - 1.0).abs() < 0.2, "spread {sd} against {spread}");
+        assert!(
+            (sd / spread - 1.0).abs() < 0.2,
+            "spread {sd} against {spread}"
+        );
     }
 }

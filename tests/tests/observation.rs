@@ -2,6 +2,8 @@
 //! that reads the flights up to the present, tells the observers where each disk is without
 //! writing the present positions back, so a run observed in 1, 7 or 40 blocks follows the run that
 //! nobody watched, bit for bit, and the time integrals of its blocks add up to those of one block.
+//! A film does the same: it runs to each frame time, stopping before the next event, and reads
+//! the disks there.
 use cross_tests::{engine_for, square_box_disks};
 use engine::{Mesh, Simulation};
 
@@ -69,4 +71,49 @@ fn a_measurement_that_moves_the_disks_would_be_seen() {
         moved.rescale_velocities(1.0);
     }
     assert_ne!(moved.fingerprint(), plain.fingerprint());
+}
+
+#[test]
+fn frames_at_any_times_leave_the_trajectory_alone() {
+    let mut plain = gas();
+    plain.run_collisions(COLLISIONS, &mut ());
+    let (end, l) = (plain.time(), plain.box_size()[0]);
+    let mut filmed = gas();
+    let mut between = 0;
+    // 60 frames at irregular times (offsets from a golden-ratio stride), each read at its time
+    for k in 1..=60 {
+        let t = end * (k as f64 + (k as f64 * 0.618_033_988_749_895).fract()) / 62.0;
+        filmed.run_before(t, &mut ());
+        assert!(filmed.time() <= t, "the run went past frame {k}");
+        let r: Vec<_> = (0..filmed.len()).map(|i| filmed.state_at(i, t).0).collect();
+        // at the frame's time the disks are in the box and apart (nearest images)
+        for (i, a) in r.iter().enumerate() {
+            assert!(
+                (0.0..=l).contains(&a.x) && (0.0..=l).contains(&a.y),
+                "{a:?}"
+            );
+            for b in &r[i + 1..] {
+                let d = *a - *b;
+                let wrap = |x: f64| x - l * (x / l).round();
+                let d2 = wrap(d.x).powi(2) + wrap(d.y).powi(2);
+                assert!(d2 > 1.0 - 1e-9, "overlap at frame {k}: {d2}");
+            }
+        }
+        // and they are read between events, not at them: nearly every disk has moved since its last
+        between += (0..filmed.len())
+            .filter(|&i| filmed.state_at(i, t) != filmed.state(i))
+            .count();
+    }
+    assert!(
+        between > 60 * 390,
+        "{between} of {} disk readings between events",
+        60 * 400
+    );
+    let left = COLLISIONS - filmed.counters().collisions;
+    filmed.run_collisions(left, &mut ());
+    assert_eq!(
+        filmed.fingerprint(),
+        plain.fingerprint(),
+        "the frames changed the run"
+    );
 }

@@ -65,6 +65,13 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.flight.advance(p.r, p.v, self.now - p.t)
     }
 
+    /// Position and velocity of disk `i` at the absolute time `t`, without moving it: exact for any
+    /// `t` from its last event up to its next, as after [`Simulation::run_before`]`(t)`.
+    pub fn state_at(&self, i: usize, t: f64) -> (Vec2, Vec2) {
+        let p = self.particle(i);
+        self.flight.advance(p.r, p.v, t - self.origin - p.t)
+    }
+
     /// The species table.
     pub fn species(&self) -> &[Species] {
         &self.species

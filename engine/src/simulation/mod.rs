@@ -183,18 +183,40 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
         self.step_observed(&mut ())
     }
 
-    // ANCHOR: step
     /// Executes the next event (Fig. 2, steps 1–5), reporting what happened to `obs`.
     pub fn step_observed<O: Observer>(&mut self, obs: &mut O) -> Outcome {
+        self.step_before(f64::INFINITY, obs)
+            .unwrap_or(Outcome::Quiescent)
+    }
+
+    /// Runs every event that comes before the absolute time `t`, and no other; then
+    /// [`Simulation::state_at`] reads any disk at `t`. Stopping there changes nothing that follows:
+    /// a film sampled at any times follows the run that nobody watched, bit for bit.
+    pub fn run_before<O: Observer>(&mut self, t: f64, obs: &mut O) {
+        while let Some(outcome) = self.step_before(t, obs) {
+            if outcome == Outcome::Quiescent {
+                break;
+            }
+        }
+    }
+
+    // ANCHOR: step
+    /// Executes the next event if it comes before the absolute time `limit`, else nothing (`None`).
+    /// The clock origin moves at the same events whether or not the run pauses at `limit`.
+    fn step_before<O: Observer>(&mut self, limit: f64, obs: &mut O) -> Option<Outcome> {
         if self.events_since_rebase > REBASE_EVENTS_PER_DISK * self.particles.len() as u64 {
             self.rebase();
         }
-        self.events_since_rebase += 1;
+        let limit = limit - self.origin;
         loop {
             // 1. the next event is the root of the queue
             let (leaf, time) = self.queue.peek();
             if time == f64::INFINITY {
-                return Outcome::Quiescent;
+                self.events_since_rebase += 1;
+                return Some(Outcome::Quiescent);
+            }
+            if time >= limit {
+                return None;
             }
             self.now = time.max(self.now);
             let n = self.particles.len();
@@ -203,7 +225,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 self.timers[k] = f64::INFINITY;
                 self.queue.set(leaf, f64::INFINITY);
                 self.counters.timers += 1;
-                return Outcome::Timer(k);
+                self.events_since_rebase += 1;
+                return Some(Outcome::Timer(k));
             }
             let i = leaf;
             self.take_root();
@@ -213,7 +236,7 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                 .earliest(i)
                 .expect("a leaf with a finite time has an event");
             // 2–5 for the kind of event at hand
-            return match event.target() {
+            let outcome = match event.target() {
                 Target::Disk { partner, counter } => {
                     let j = partner as usize;
                     if self.particles[j].counter != counter {
@@ -249,6 +272,8 @@ impl<F: Flight, Q: EventQueue> Simulation<F, Q> {
                     continue;
                 }
             };
+            self.events_since_rebase += 1;
+            return Some(outcome);
         }
     }
 
