@@ -5,6 +5,7 @@
 pub mod checkpoint;
 pub mod driver;
 pub mod fields;
+pub mod film;
 pub mod notebook;
 pub mod output;
 pub mod plot;
@@ -22,6 +23,11 @@ pub fn exit_on_input_error<T, E: std::fmt::Display>(r: Result<T, E>) -> T {
 /// Checks, before a run starts, that its output folder can be written: the folder if it exists,
 /// else the nearest folder above it, where it would be created. Leaves nothing behind.
 pub fn check_output_folder(dir: &std::path::Path) -> Result<(), engine::InputError> {
+    check_writable("out", dir)
+}
+
+/// The same for the folder `dir` of the flag `name`.
+pub fn check_writable(name: &'static str, dir: &std::path::Path) -> Result<(), engine::InputError> {
     let mut existing = dir;
     while !existing.exists() {
         match existing.parent() {
@@ -32,7 +38,7 @@ pub fn check_output_folder(dir: &std::path::Path) -> Result<(), engine::InputErr
             }
         }
     }
-    let refused = |why: String| engine::InputError::range("out", dir.display(), why);
+    let refused = |why: String| engine::InputError::range(name, dir.display(), why);
     if !existing.is_dir() {
         return Err(refused(format!(
             "a folder ({} is a file)",

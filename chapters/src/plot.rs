@@ -77,7 +77,7 @@ pub struct Chart {
     pub series: Vec<Series>,
 }
 
-fn register_fonts() {
+pub(crate) fn register_fonts() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         let _ = plotters::style::register_font(

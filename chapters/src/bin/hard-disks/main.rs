@@ -11,6 +11,7 @@
 
 use chapters::checkpoint;
 use chapters::driver::{self, Common, Driver, RunResult, Study};
+use chapters::film;
 use chapters::output::{Headline, Summary, write_csv};
 use chapters::plot::{Chart, Figure, Series};
 use clap::Parser;
@@ -57,6 +58,8 @@ struct Args {
     common: Common,
     #[command(flatten)]
     saving: checkpoint::Flags,
+    #[command(flatten)]
+    film: film::Flags,
 }
 
 impl Study for Args {
@@ -72,6 +75,12 @@ impl Study for Args {
                     .into(),
             ));
         }
+        if self.sweep && self.film.animate.is_some() {
+            return Err(InputError::Contradiction(
+                "animate: a --sweep runs many states at once; film a single run".into(),
+            ));
+        }
+        self.film.check()?;
         Params::from(self).map(|_| ())
     }
     fn run(&self, driver: &Driver) -> RunResult {

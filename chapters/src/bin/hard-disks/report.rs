@@ -66,6 +66,9 @@ pub(crate) fn single(args: &Args, driver: &Driver, p: Params) -> RunResult {
         )));
     }
     run.target = target;
+    if let Some(path) = args.film.path(driver.out()) {
+        shoot(&run, &path, driver.quick())?;
+    }
     let run = driver.advance(&(), vec![run])?.pop().expect("one run");
     let p = Params {
         n: run.n,
@@ -382,6 +385,34 @@ pub(crate) fn sweep(args: &Args, driver: &Driver, p: Params) -> RunResult {
     println!(
         "wrote {} and eos.csv, eos.png/svg, chi.png/svg",
         path.display()
+    );
+    Ok(())
+}
+
+/// Films a copy of the run from where it stands: 120 frames (24 with --quick) a quarter of a mean
+/// free time apart, a corner of the box, the disks coloured by speed. The run itself goes on
+/// untouched.
+fn shoot(run: &Run, path: &std::path::Path, quick: bool) -> Result<(), Box<dyn std::error::Error>> {
+    let (rho, t) = (run.density, run.temperature);
+    let nu = theory::collision_frequency(rho, theory::chi_henderson(rho), 1.0, t, 1.0);
+    let schedule = film::Schedule {
+        frames: if quick { 24 } else { 120 },
+        every: 0.25 / nu,
+    };
+    let mut copy = run.sim.clone();
+    let frames = film::record(&mut copy, schedule, |_, v| film::speed_colour(v.norm(), t));
+    // a corner of at most 60σ × 60σ, where disks are drawn large enough to see them collide
+    let l = run.sim.box_size();
+    let view = [l[0].min(60.0), l[1].min(60.0)];
+    let title = format!(
+        "N = {}, ρ_A = {rho}: {:.0}σ × {:.0}σ, colour: speed",
+        run.n, view[0], view[1]
+    );
+    film::write_gif(path, view, &frames, &title, 600, 100)?;
+    println!(
+        "wrote the film {} ({} frames)",
+        path.display(),
+        frames.len()
     );
     Ok(())
 }
