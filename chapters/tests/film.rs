@@ -112,3 +112,14 @@ fn hard_disks_films_its_gas_and_finds_the_same_results() {
     quick(bin, &["--animate", at.to_str().unwrap()], plain.path());
     assert_eq!(frames_of(&at).len(), 24);
 }
+
+#[test]
+fn conduction_films_its_column_and_finds_the_same_results() {
+    let bin = env!("CARGO_BIN_EXE_conduction");
+    let (plain, filmed) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let a = quick(bin, &[], plain.path());
+    let b = quick(bin, &["--animate", "film.gif"], filmed.path());
+    assert_eq!(a["results"], b["results"], "the film changed the run");
+    assert_eq!(frames_of(&filmed.path().join("film.gif")).len(), 24);
+    assert_refused(bin, &["--sweep", "ct", "--animate", "x.gif"], "animate");
+}

@@ -20,6 +20,7 @@ use chapters::checkpoint::{self, Resumable};
 use chapters::driver::{self, Common, Driver, RunResult, Study};
 use chapters::exit_on_input_error;
 use chapters::fields::{FieldMap, cell_means, write_cells, write_profile};
+use chapters::film;
 use chapters::output::{Headline, Summary, read_table, write_csv};
 use chapters::plot::{Chart, Figure, Panels, Series};
 use chapters::stationary::{Gas, Plan, Schedule, SquareGas, measure_block, over, replicas};
@@ -28,7 +29,9 @@ use engine::hydrostatics::{Column, Profiles};
 use engine::mesh::{Block, Mesh};
 use engine::stats::{line_fit, mean_stderr};
 use engine::{AreaDensity, DiskCount};
-use engine::{Counters, Flight, Free, Gravity, InputError, Scene, Side, Simulation, Wall, Walls};
+use engine::{
+    Counters, Flight, Free, Gravity, InputError, Scene, Side, Simulation, Vec2, Wall, Walls,
+};
 use engine::{init, theory};
 use rand::SeedableRng;
 use rayon::prelude::*;
@@ -86,6 +89,8 @@ struct Args {
     fr_star: bool,
     #[command(flatten)]
     saving: checkpoint::Flags,
+    #[command(flatten)]
+    film: film::Flags,
     /// A study of the conductivity ratio instead of one state.
     #[arg(long, value_enum)]
     sweep: Option<Sweep>,
@@ -158,6 +163,12 @@ impl Study for Args {
                 "checkpoint/resume: a --sweep runs many states; checkpoint single states".into(),
             ));
         }
+        if self.sweep.is_some() && self.film.animate.is_some() {
+            return Err(InputError::Contradiction(
+                "animate: a --sweep runs many states at once; film a single state".into(),
+            ));
+        }
+        self.film.check()?;
         check(self, &self.base())
     }
     fn run(&self, driver: &Driver) -> RunResult {

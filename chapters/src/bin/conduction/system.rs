@@ -140,10 +140,8 @@ impl<F: Flight> Progress<F> {
         }
     }
 
-    /// The heat content per disk: only the walls change it, so it relaxes with the thermal modes
-    /// (the disks are brought to the present at each sample, as the recorded runs were).
+    /// The heat content per disk: only the walls change it, so it relaxes with the thermal modes.
     pub(crate) fn energy(sim: &mut Simulation<F>) -> f64 {
-        sim.sync(&mut ());
         (sim.kinetic_energy() + sim.potential_energy()) / sim.len() as f64
     }
 
@@ -196,6 +194,18 @@ impl Initial {
         match self {
             Initial::Free(p) => p.finish(),
             Initial::Gravity(p) => p.finish(),
+        }
+    }
+    /// A film of a copy of this initial condition from where it stands, the disks coloured by
+    /// speed on the scale of the floor's temperature; and the box.
+    pub(crate) fn film(&self, schedule: film::Schedule) -> (Vec<film::Frame>, [f64; 2]) {
+        fn shoot<F: Flight>(p: &Progress<F>, schedule: film::Schedule) -> Vec<film::Frame> {
+            let colour = |_, v: Vec2| film::speed_colour(v.norm(), T_BOTTOM);
+            film::record(&mut p.sim.clone(), schedule, colour)
+        }
+        match self {
+            Initial::Free(p) => (shoot(p, schedule), p.sim.box_size()),
+            Initial::Gravity(p) => (shoot(p, schedule), p.sim.box_size()),
         }
     }
     /// Extends (or keeps) the measurement to `blocks` blocks.
