@@ -44,6 +44,25 @@ pub struct Schedule {
     pub every: f64,
 }
 
+impl Schedule {
+    /// The films of the studies: 120 frames (24 for a `--quick` run) a quarter of a mean free
+    /// time apart, with Enskog's collision frequency (Table 4) at area density `rho` and
+    /// temperature `t`.
+    pub fn quarter_free_times(quick: bool, rho: f64, t: f64) -> Schedule {
+        let nu = engine::theory::collision_frequency(
+            rho,
+            engine::theory::chi_henderson(rho),
+            1.0,
+            t,
+            1.0,
+        );
+        Schedule {
+            frames: if quick { 24 } else { 120 },
+            every: 0.25 / nu,
+        }
+    }
+}
+
 /// One disk as a frame draws it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Drawn {
@@ -60,11 +79,12 @@ pub struct Frame {
     pub disks: Vec<Drawn>,
 }
 
-/// Films `sim` (run forward: film a copy) on `schedule`, colouring disk `i` of velocity `v` by
-/// `colour(i, v)`.
+/// Films `sim` (run forward: film a copy) on `schedule`, keeping the disks seen in the region
+/// `view` = [0, Lx] × [0, Ly] of the box, disk `i` of velocity `v` coloured `colour(i, v)`.
 pub fn record<F: Flight, Q: EventQueue>(
     sim: &mut Simulation<F, Q>,
     schedule: Schedule,
+    view: [f64; 2],
     colour: impl Fn(usize, Vec2) -> RGBColor,
 ) -> Vec<Frame> {
     let start = sim.time();
@@ -73,13 +93,14 @@ pub fn record<F: Flight, Q: EventQueue>(
             let t = start + k as f64 * schedule.every;
             sim.run_before(t, &mut ());
             let disks = (0..sim.len())
-                .map(|i| {
-                    let (centre, v) = sim.state_at(i, t);
-                    Drawn {
+                .filter_map(|i| {
+                    let ((centre, v), radius) = (sim.state_at(i, t), 0.5 * sim.species_of(i).sigma);
+                    let seen = centre.x < view[0] + radius && centre.y < view[1] + radius;
+                    seen.then(|| Drawn {
                         centre,
-                        radius: 0.5 * sim.species_of(i).sigma,
+                        radius,
                         colour: colour(i, v),
-                    }
+                    })
                 })
                 .collect();
             Frame {
@@ -114,9 +135,9 @@ pub fn pixel(r: Vec2, l: [f64; 2], scale: f64) -> (i32, i32) {
     )
 }
 
-/// Writes the frames as an animated GIF of the region `view` = [0, Lx] × [0, Ly] of the box (all of
-/// it, or a corner where the disks are many), `width` pixels wide at most, `delay` milliseconds per
-/// frame, each frame captioned with `title`, its time and its collisions.
+/// Writes the frames, recorded for the region `view` = [0, Lx] × [0, Ly] of the box (all of it, or
+/// a corner where the disks are many), as an animated GIF `width` pixels wide at most, `delay`
+/// milliseconds per frame, each frame captioned with `title`, its time and its collisions.
 pub fn write_gif(
     path: &Path,
     view: [f64; 2],
@@ -149,8 +170,7 @@ pub fn write_gif(
             [(0, 0), (w as i32 - 1, h as i32 - 1)],
             BLACK.stroke_width(1),
         ))?;
-        let seen = |d: &&Drawn| d.centre.x < l[0] + d.radius && d.centre.y < l[1] + d.radius;
-        for d in frame.disks.iter().filter(seen) {
+        for d in &frame.disks {
             let radius = ((d.radius * s).round() as u32).max(1);
             picture.draw(&Circle::new(
                 pixel(d.centre, l, s),

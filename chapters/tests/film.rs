@@ -37,7 +37,8 @@ fn a_film_draws_every_disk_where_the_simulation_has_it_at_the_frame_time() {
     };
     let colour = |_: usize, v: engine::Vec2| film::speed_colour(v.norm(), 1.0);
     let mut copy = gas();
-    let frames = film::record(&mut copy, schedule, colour);
+    let l = copy.box_size();
+    let frames = film::record(&mut copy, schedule, l, colour);
     assert_eq!(frames.len(), 12);
     // the same times on another copy: each frame holds the disks as they are at its time
     let mut check = gas();
@@ -47,6 +48,7 @@ fn a_film_draws_every_disk_where_the_simulation_has_it_at_the_frame_time() {
         assert!((f.time - t).abs() < 1e-12);
         check.run_before(t, &mut ());
         assert!(check.time() <= t);
+        assert_eq!(f.disks.len(), 300, "the whole box is in view");
         for (i, d) in f.disks.iter().enumerate() {
             assert_eq!(d.centre, check.state_at(i, t).0, "frame {k}, disk {i}");
         }
@@ -59,7 +61,6 @@ fn a_film_draws_every_disk_where_the_simulation_has_it_at_the_frame_time() {
 
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("gas.gif");
-    let l = copy.box_size();
     film::write_gif(&path, l, &frames, "test", 400, 100).unwrap();
     let decoded = frames_of(&path);
     assert_eq!(decoded.len(), 12);

@@ -171,8 +171,7 @@ impl Outcome {
     /// What [`Self::flow_chi2`] is for a gas at rest: the mean of Student's t² with B − 1 degrees
     /// of freedom, (B − 1)/(B − 3), for B blocks per initial condition.
     pub(crate) fn flow_chi2_at_rest(&self) -> f64 {
-        let b = self.runs[0].blocks.len() as f64;
-        (b - 1.0) / (b - 3.0)
+        engine::stats::block_chi2_expected(self.runs[0].blocks.len(), 1).0
     }
     pub(crate) fn collisions(&self) -> u64 {
         self.runs.iter().map(|r| r.counters.collisions).sum()

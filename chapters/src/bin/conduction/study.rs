@@ -44,20 +44,9 @@ pub(crate) fn checkpointed_study(
     }
     let runs = driver.advance(&(state, plan), runs)?;
     if let Some(path) = args.film.path(driver.out()) {
-        // 120 frames (24 with --quick) a quarter of a mean free time apart (Enskog's ν at the
-        // mean state), from the end of the run
-        let rho = state.gas.density.get();
-        let nu = theory::collision_frequency(
-            rho,
-            theory::chi_henderson(rho),
-            1.0,
-            state.mean_temperature(),
-            1.0,
-        );
-        let schedule = film::Schedule {
-            frames: if driver.quick() { 24 } else { 120 },
-            every: 0.25 / nu,
-        };
+        // from the end of the run, at the mean state's mean free time
+        let (rho, t) = (state.gas.density.get(), state.mean_temperature());
+        let schedule = film::Schedule::quarter_free_times(driver.quick(), rho, t);
         let (frames, l) = runs[0].film(schedule);
         let title = format!(
             "N = {}, C_t = {}, Fr = {:.2}: colour: speed",

@@ -201,7 +201,7 @@ impl Initial {
     pub(crate) fn film(&self, schedule: film::Schedule) -> (Vec<film::Frame>, [f64; 2]) {
         fn shoot<F: Flight>(p: &Progress<F>, schedule: film::Schedule) -> Vec<film::Frame> {
             let colour = |_, v: Vec2| film::speed_colour(v.norm(), T_BOTTOM);
-            film::record(&mut p.sim.clone(), schedule, colour)
+            film::record(&mut p.sim.clone(), schedule, p.sim.box_size(), colour)
         }
         match self {
             Initial::Free(p) => (shoot(p, schedule), p.sim.box_size()),

@@ -394,16 +394,12 @@ pub(crate) fn sweep(args: &Args, driver: &Driver, p: Params) -> RunResult {
 /// untouched.
 fn shoot(run: &Run, path: &std::path::Path, quick: bool) -> Result<(), Box<dyn std::error::Error>> {
     let (rho, t) = (run.density, run.temperature);
-    let nu = theory::collision_frequency(rho, theory::chi_henderson(rho), 1.0, t, 1.0);
-    let schedule = film::Schedule {
-        frames: if quick { 24 } else { 120 },
-        every: 0.25 / nu,
-    };
-    let mut copy = run.sim.clone();
-    let frames = film::record(&mut copy, schedule, |_, v| film::speed_colour(v.norm(), t));
+    let schedule = film::Schedule::quarter_free_times(quick, rho, t);
     // a corner of at most 60σ × 60σ, where disks are drawn large enough to see them collide
     let l = run.sim.box_size();
     let view = [l[0].min(60.0), l[1].min(60.0)];
+    let colour = |_, v: engine::Vec2| film::speed_colour(v.norm(), t);
+    let frames = film::record(&mut run.sim.clone(), schedule, view, colour);
     let title = format!(
         "N = {}, ρ_A = {rho}: {:.0}σ × {:.0}σ, colour: speed",
         run.n, view[0], view[1]
